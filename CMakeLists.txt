@@ -1,0 +1,56 @@
+# symremesh: symmetry-aware mesh simplification.
+# One library target per top-level folder (detect, remesh, pipeline) plus the small core under
+# pipeline/core; one executable, `symremesh`.
+cmake_minimum_required(VERSION 3.20)
+project(symremesh VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+option(SYMREMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SYMREMESH_BUILD_BENCHMARKS "Build the benchmarks (table1, scaling, detect timing)" ON)
+option(SYMREMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SYMREMESH_WERROR "Treat warnings as errors" OFF)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
+find_library(LZ4_LIBRARY lz4 REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+
+# Warnings and reproducible floating point (no fused multiply-add contraction: serial and parallel
+# runs, and runs on different machines, give the same bits).
+add_library(symremesh_flags INTERFACE)
+target_compile_options(symremesh_flags INTERFACE -Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
+if(SYMREMESH_WERROR)
+  target_compile_options(symremesh_flags INTERFACE -Werror)
+endif()
+if(SYMREMESH_SANITIZE)
+  target_compile_options(symremesh_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(symremesh_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(pipeline/core)
+add_subdirectory(detect)
+add_subdirectory(remesh)
+add_subdirectory(pipeline)
+
+if(SYMREMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SYMREMESH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,1 @@
+# benchmarks: table1, scaling, detect timing

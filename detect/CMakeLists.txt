@@ -1,0 +1,11 @@
+# symremesh_detect: symmetry transform, principal planes, ISP refinement, support.
+# Owned by the detect work; sources are added as the stages land.
+add_library(symremesh_detect
+  src/detect.cpp
+)
+add_library(symremesh::detect ALIAS symremesh_detect)
+target_include_directories(symremesh_detect PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(symremesh_detect
+  PUBLIC symremesh_core
+  PRIVATE TBB::tbb PkgConfig::FFTW3F ${LZ4_LIBRARY} symremesh_flags)
+target_include_directories(symremesh_detect PRIVATE ${FLANN_INCLUDE_DIR})

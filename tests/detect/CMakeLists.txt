@@ -1,0 +1,1 @@
+# detect tests (tests/detect/<stage>_test.cpp)

@@ -1,0 +1,1 @@
+# remesh tests (tests/remesh/<stage>_test.cpp)
