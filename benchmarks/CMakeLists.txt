@@ -1,1 +1,4 @@
-# benchmarks: table1, scaling, detect timing
+# Benchmarks: detection timing (benchmarks/detect), partition/remesh speed beside CGAL's VSA and the
+# Table 1 reproduction (benchmarks/remesh).
+add_subdirectory(detect)
+add_subdirectory(remesh)

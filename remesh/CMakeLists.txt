@@ -1,9 +1,14 @@
 # symremesh_remesh: symmetric VSA partition and symmetric meshing on a CGAL Surface_mesh.
-add_library(symremesh_remesh
+# The partition sources (split faces, metrics, proxy fit, mirror maps, Lloyd/teleport) ...
+set(SYMREMESH_PARTITION_SOURCES
   src/vsa_partition.cpp
+)
+# ... and the meshing sources (anchors, chords, triangulation, flips, validity repair, one call).
+set(SYMREMESH_MESHING_SOURCES
   src/meshing.cpp
   src/remesh.cpp
 )
+add_library(symremesh_remesh ${SYMREMESH_PARTITION_SOURCES} ${SYMREMESH_MESHING_SOURCES})
 add_library(symremesh::remesh ALIAS symremesh_remesh)
 target_include_directories(symremesh_remesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(symremesh_remesh

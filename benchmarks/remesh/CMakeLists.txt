@@ -1,0 +1,1 @@
+# remesh benchmarks (partition_benchmark: owned by the partition work; table1: lead)
