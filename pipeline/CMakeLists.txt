@@ -1,0 +1,17 @@
+# symremesh_pipeline: mesh I/O, repair, evaluation, planes file, reports, demo model, and the
+# run orchestration; the `symremesh` executable (cli/) only parses options and calls it.
+add_library(symremesh_pipeline
+  src/atomic_file.cpp
+  src/mesh_read.cpp
+  src/mesh_write.cpp
+  src/repair.cpp
+  src/evaluate.cpp
+  src/planes_file.cpp
+  src/report.cpp
+  src/demo_model.cpp
+)
+add_library(symremesh::pipeline ALIAS symremesh_pipeline)
+target_include_directories(symremesh_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(symremesh_pipeline
+  PUBLIC symremesh_core nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb symremesh_flags)

@@ -1,0 +1,62 @@
+// Evaluation of a simplified mesh against its original: two-sided RMS and Hausdorff surface
+// distance, the symmetry error for each plane (REFERENCE.md §4), and validity flags. Distances are
+// measured between area-uniform samples (fixed seed) and CGAL AABB trees, and divided by the
+// original's bounding-box diagonal.
+#pragma once
+
+#include "symremesh/core/plane.h"
+#include "symremesh/core/types.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace symremesh {
+
+struct EvaluateOptions {
+  int samples = 100000;        // area-uniform samples per surface (>= 100)
+  std::uint64_t seed = 1;      // sampling seed: the same seed gives the same figures
+  bool selfIntersections = true;  // test the result for self-intersections (CGAL PMP)
+  void validate() const;       // throws UsageError
+};
+
+// Topological and geometric validity of one mesh.
+struct MeshStats {
+  long vertices = 0;
+  long faces = 0;
+  long components = 0;        // edge-connected components
+  long borderEdges = 0;
+  long nonManifoldEdges = 0;  // edges with more than two faces
+  long nonManifoldVertices = 0;  // vertices whose faces form more than one fan
+  long misorientedEdges = 0;  // interior edges used twice in the same direction
+  long degenerateFaces = 0;   // zero-area faces (relative to the longest edge)
+  bool manifold = false;      // no non-manifold edges or vertices
+  bool oriented = false;      // manifold and consistently oriented
+  bool closed = false;        // manifold without border
+  std::optional<bool> selfIntersecting;  // unknown when not tested or not manifold
+};
+
+struct EvaluateResult {
+  double rmsd = 0.0;            // two-sided RMS distance / diagonal
+  double hausdorff = 0.0;       // two-sided max sample distance / diagonal
+  double rmsForward = 0.0;      // original samples to result / diagonal
+  double rmsBackward = 0.0;     // result samples to original / diagonal
+  std::vector<double> symmetryErrorResult;    // per plane, of the result
+  std::vector<double> symmetryErrorOriginal;  // per plane, of the original (for reference)
+  double diagonal = 0.0;        // the original's bounding-box diagonal
+  MeshStats original;
+  MeshStats result;
+};
+
+// Computes MeshStats of `mesh` (self-intersections when asked and the mesh is manifold).
+MeshStats meshStats(const IndexedMesh& mesh, bool testSelfIntersections);
+
+// RMS over area-uniform samples of `mesh` of the distance from the reflected sample to `mesh`,
+// divided by `diagonal` (the mesh's own when 0).
+double symmetryError(const IndexedMesh& mesh, const Plane& plane, int samples, std::uint64_t seed,
+                     double diagonal = 0.0);
+
+EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
+                        const std::vector<Plane>& planes, const EvaluateOptions& options = {});
+
+}  // namespace symremesh

@@ -1,0 +1,42 @@
+// Reading and writing meshes: OBJ, PLY (ASCII and binary, faces as `face` lists or Stanford
+// `tristrips`), OFF, STL (ASCII and binary). Readers return a triangulated polygon soup (polygons
+// fanned into triangles) that repairMesh turns into a clean Surface_mesh. Writers are atomic.
+#pragma once
+
+#include "symremesh/core/types.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace symremesh {
+
+enum class MeshFormat { kObj, kPly, kOff, kStl };
+
+// Format from the file extension (case-insensitive); throws UsageError for anything else.
+MeshFormat meshFormatFromPath(const std::string& path);
+
+// Reads a mesh file. Throws InputError with a one-line message naming the file and the problem:
+// missing, a directory, empty, unknown or corrupt content, truncated binary data, NaN or infinite
+// coordinates, face indices out of range, no faces (a point cloud).
+IndexedMesh readMeshFile(const std::string& path);
+
+// Optional per-face and per-vertex data written to PLY (ignored by OBJ and OFF).
+struct MeshAttributes {
+  std::string faceIdName;                             // e.g. "proxy"; empty = none
+  std::vector<int> faceIds;                           // one per face
+  std::vector<std::array<std::uint8_t, 3>> faceColors;  // one per face, or empty
+  std::string vertexValueName;                        // e.g. "deviation"; empty = none
+  std::vector<float> vertexValues;                    // one per vertex
+  std::vector<std::array<std::uint8_t, 3>> vertexColors;  // one per vertex, or empty
+};
+
+// Writes `mesh` in the format given by the extension (.obj, .ply binary, .off) atomically: to a
+// temporary file in the same folder, then renamed over `path`. Throws OutputError (nothing is
+// created or changed) when the folder is missing or not writable; UsageError for .stl or an
+// unknown extension.
+void writeMeshFile(const std::string& path, const IndexedMesh& mesh,
+                   const MeshAttributes& attributes = {});
+
+}  // namespace symremesh

@@ -1,0 +1,555 @@
+// Mesh readers: OBJ, PLY (ASCII / binary little and big endian; `face` lists and Stanford
+// `tristrips`), OFF, STL (ASCII / binary). Hand-written so that every failure is a one-line
+// message naming the file and the problem, and so that large files parse quickly (from_chars).
+#include "symremesh/core/errors.h"
+#include "symremesh/pipeline/mesh_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+
+namespace fs = std::filesystem;
+
+namespace symremesh {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// A cursor over the file's text with number parsing; errors carry the line number.
+class TextCursor {
+ public:
+  TextCursor(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+
+  bool atEnd() const { return pos_ >= text_.size(); }
+  int line() const { return line_; }
+
+  // Skips spaces and tabs (not newlines).
+  void skipBlanks() {
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\r'))
+      ++pos_;
+  }
+  // Skips any whitespace including newlines, and '#' comments when `comments`.
+  void skipSpace(bool comments) {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == '\n') {
+        ++line_;
+        ++pos_;
+      } else if (c == ' ' || c == '\t' || c == '\r') {
+        ++pos_;
+      } else if (comments && c == '#') {
+        skipLine();
+      } else {
+        break;
+      }
+    }
+  }
+  void skipLine() {
+    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+    if (pos_ < text_.size()) {
+      ++pos_;
+      ++line_;
+    }
+  }
+  bool atLineEnd() {
+    skipBlanks();
+    return pos_ >= text_.size() || text_[pos_] == '\n' || text_[pos_] == '#';
+  }
+  std::string_view token() {
+    skipBlanks();
+    const std::size_t b = pos_;
+    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    return text_.substr(b, pos_ - b);
+  }
+  double number() {
+    skipBlanks();
+    double v = 0.0;
+    const char* b = text_.data() + pos_;
+    const char* e = text_.data() + text_.size();
+    auto [ptr, ec] = std::from_chars(b, e, v);
+    if (ec == std::errc::result_out_of_range) {
+      v = std::strtod(std::string(b, std::min<std::size_t>(e - b, 64)).c_str(), nullptr);
+    } else if (ec != std::errc()) {
+      // from_chars does not accept "nan"/"inf" spelled with a sign or case variants: try strtod.
+      const std::string_view tok = peekToken();
+      const std::string low = lower(std::string(tok));
+      if (low.find("nan") != std::string::npos || low.find("inf") != std::string::npos) {
+        throw InputError(name_ + ": line " + std::to_string(line_) +
+                         ": coordinate is NaN or infinite");
+      }
+      fail("expected a number, found '" + std::string(tok.substr(0, 20)) + "'");
+    }
+    pos_ = static_cast<std::size_t>(ptr - text_.data());
+    return v;
+  }
+  long long integer() {
+    skipBlanks();
+    long long v = 0;
+    const char* b = text_.data() + pos_;
+    const char* e = text_.data() + text_.size();
+    if (b < e && *b == '+') ++b;
+    auto [ptr, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc()) fail("expected an integer, found '" + std::string(peekToken().substr(0, 20)) + "'");
+    pos_ = static_cast<std::size_t>(ptr - text_.data());
+    return v;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(name_ + ": line " + std::to_string(line_) + ": " + what);
+  }
+  std::size_t position() const { return pos_; }
+
+ private:
+  std::string_view peekToken() const {
+    std::size_t e = pos_;
+    while (e < text_.size() && !std::isspace(static_cast<unsigned char>(text_[e]))) ++e;
+    return text_.substr(pos_, e - pos_);
+  }
+
+  std::string_view text_;
+  const std::string& name_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+};
+
+// Fans polygon `poly` (vertex indices) into triangles.
+void addPolygon(const std::vector<int>& poly, IndexedMesh& mesh) {
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) mesh.triangles.push_back({poly[0], poly[i], poly[i + 1]});
+}
+
+void requireTextContent(std::string_view data, const std::string& name, const char* format) {
+  const std::size_t probe = std::min<std::size_t>(data.size(), 1 << 16);
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < probe; ++i) {
+    const unsigned char c = static_cast<unsigned char>(data[i]);
+    if (c == 0) throw InputError(name + ": not a text " + format + " file (binary data)");
+    if (c < 9 || (c > 13 && c < 32)) ++bad;
+  }
+  if (bad * 100 > probe) throw InputError(name + ": not a text " + format + " file (binary data)");
+}
+
+// ---------------------------------------------------------------------------------------------
+IndexedMesh readObj(std::string_view data, const std::string& name) {
+  requireTextContent(data, name, "OBJ");
+  IndexedMesh mesh;
+  TextCursor in(data, name);
+  std::vector<int> poly;
+  std::size_t unknownLines = 0;
+  while (true) {
+    in.skipSpace(true);
+    if (in.atEnd()) break;
+    const std::string_view key = in.token();
+    if (key == "v") {
+      const double x = in.number(), y = in.number(), z = in.number();
+      mesh.positions.emplace_back(x, y, z);
+    } else if (key == "f") {
+      poly.clear();
+      while (!in.atLineEnd()) {
+        const std::string_view tok = in.token();
+        long long idx = 0;
+        auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), idx);
+        if (ec != std::errc() || (ptr != tok.data() + tok.size() && *ptr != '/')) {
+          in.fail("bad face index '" + std::string(tok.substr(0, 20)) + "'");
+        }
+        const long long n = static_cast<long long>(mesh.positions.size());
+        const long long resolved = idx < 0 ? n + idx : idx - 1;
+        if (idx == 0 || resolved < 0 || resolved >= n) {
+          in.fail("face index " + std::to_string(idx) + " out of range (" + std::to_string(n) +
+                  " vertices so far)");
+        }
+        poly.push_back(static_cast<int>(resolved));
+      }
+      if (poly.size() < 3) in.fail("face with fewer than 3 vertices");
+      addPolygon(poly, mesh);
+    } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
+               key == "usemtl" || key == "mtllib" || key == "l" || key == "p" || key == "cstype" ||
+               key == "deg" || key == "curv" || key == "surf" || key == "parm" || key == "end" ||
+               key == "mg" || key == "bevel" || key == "c_interp" || key == "d_interp" ||
+               key == "lod" || key == "shadow_obj" || key == "trace_obj" || key == "usemap" ||
+               key == "maplib") {
+      // Attributes we do not need.
+    } else {
+      ++unknownLines;
+      if (unknownLines > 1000 && mesh.positions.empty()) {
+        throw InputError(name + ": not an OBJ file (no vertex lines)");
+      }
+    }
+    in.skipLine();
+  }
+  return mesh;
+}
+
+// ---------------------------------------------------------------------------------------------
+// PLY
+enum class PlyType { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+
+PlyType parsePlyType(const std::string& t, const std::string& name) {
+  if (t == "char" || t == "int8") return PlyType::kInt8;
+  if (t == "uchar" || t == "uint8") return PlyType::kUint8;
+  if (t == "short" || t == "int16") return PlyType::kInt16;
+  if (t == "ushort" || t == "uint16") return PlyType::kUint16;
+  if (t == "int" || t == "int32") return PlyType::kInt32;
+  if (t == "uint" || t == "uint32") return PlyType::kUint32;
+  if (t == "float" || t == "float32") return PlyType::kFloat32;
+  if (t == "double" || t == "float64") return PlyType::kFloat64;
+  throw InputError(name + ": unknown PLY property type '" + t + "'");
+}
+
+std::size_t plySize(PlyType t) {
+  switch (t) {
+    case PlyType::kInt8: case PlyType::kUint8: return 1;
+    case PlyType::kInt16: case PlyType::kUint16: return 2;
+    case PlyType::kInt32: case PlyType::kUint32: case PlyType::kFloat32: return 4;
+    case PlyType::kFloat64: return 8;
+  }
+  return 0;
+}
+
+struct PlyProperty {
+  std::string name;
+  bool isList = false;
+  PlyType countType = PlyType::kUint8;
+  PlyType type = PlyType::kFloat32;
+};
+
+struct PlyElement {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+// Reads binary scalars of any PLY type with the file's byte order.
+class BinaryCursor {
+ public:
+  BinaryCursor(std::string_view data, std::size_t pos, bool bigEndian, const std::string& name)
+      : data_(data), pos_(pos), swap_(bigEndian), name_(name) {}
+
+  double read(PlyType t) {
+    const std::size_t n = plySize(t);
+    if (pos_ + n > data_.size()) throw InputError(name_ + ": truncated binary PLY data");
+    unsigned char b[8];
+    std::memcpy(b, data_.data() + pos_, n);
+    pos_ += n;
+    if (swap_) std::reverse(b, b + n);
+    switch (t) {
+      case PlyType::kInt8: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
+      case PlyType::kUint8: return b[0];
+      case PlyType::kInt16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+      case PlyType::kUint16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+      case PlyType::kInt32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+      case PlyType::kUint32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+      case PlyType::kFloat32: { float v; std::memcpy(&v, b, 4); return v; }
+      case PlyType::kFloat64: { double v; std::memcpy(&v, b, 8); return v; }
+    }
+    return 0.0;
+  }
+  void skip(std::size_t bytes) {
+    if (pos_ + bytes > data_.size()) throw InputError(name_ + ": truncated binary PLY data");
+    pos_ += bytes;
+  }
+
+ private:
+  std::string_view data_;
+  std::size_t pos_;
+  bool swap_;
+  const std::string& name_;
+};
+
+IndexedMesh readPly(std::string_view data, const std::string& name) {
+  // Header.
+  if (data.substr(0, 3) != "ply") throw InputError(name + ": not a PLY file (missing 'ply' magic)");
+  const std::size_t headerEnd = data.find("end_header");
+  if (headerEnd == std::string_view::npos) throw InputError(name + ": PLY header has no end_header");
+  std::size_t bodyStart = data.find('\n', headerEnd);
+  if (bodyStart == std::string_view::npos) bodyStart = data.size(); else ++bodyStart;
+  std::istringstream header{std::string(data.substr(0, headerEnd))};
+  std::string line, format;
+  std::vector<PlyElement> elements;
+  while (std::getline(header, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (key == "format") {
+      ls >> format;
+    } else if (key == "element") {
+      PlyElement e;
+      long long count = -1;
+      ls >> e.name >> count;
+      if (!ls || count < 0) throw InputError(name + ": bad PLY element line '" + line + "'");
+      e.count = static_cast<std::size_t>(count);
+      elements.push_back(e);
+    } else if (key == "property") {
+      if (elements.empty()) throw InputError(name + ": PLY property before any element");
+      PlyProperty p;
+      std::string t;
+      ls >> t;
+      if (t == "list") {
+        std::string ct, it;
+        ls >> ct >> it >> p.name;
+        p.isList = true;
+        p.countType = parsePlyType(ct, name);
+        p.type = parsePlyType(it, name);
+      } else {
+        p.type = parsePlyType(t, name);
+        ls >> p.name;
+      }
+      if (!ls) throw InputError(name + ": bad PLY property line '" + line + "'");
+      elements.back().properties.push_back(p);
+    }
+  }
+  const bool ascii = format == "ascii";
+  const bool big = format == "binary_big_endian";
+  if (!ascii && !big && format != "binary_little_endian") {
+    throw InputError(name + ": unknown PLY format '" + format + "'");
+  }
+
+  IndexedMesh mesh;
+  bool haveVertices = false;
+  TextCursor text(ascii ? data.substr(bodyStart) : std::string_view(), name);
+  BinaryCursor bin(data, bodyStart, big, name);
+  auto readValue = [&](PlyType t) {
+    if (!ascii) return bin.read(t);
+    text.skipSpace(false);
+    if (text.atEnd()) throw InputError(name + ": truncated ASCII PLY data");
+    return text.number();
+  };
+  std::vector<int> poly;
+  for (const PlyElement& e : elements) {
+    const bool isVertex = e.name == "vertex";
+    const bool isFace = e.name == "face";
+    const bool isStrip = e.name == "tristrips";
+    int ix = -1, iy = -1, iz = -1, ilist = -1;
+    for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+      const auto& p = e.properties[i];
+      if (isVertex && !p.isList && p.name == "x") ix = i;
+      if (isVertex && !p.isList && p.name == "y") iy = i;
+      if (isVertex && !p.isList && p.name == "z") iz = i;
+      if ((isFace || isStrip) && p.isList &&
+          (p.name == "vertex_indices" || p.name == "vertex_index")) ilist = i;
+    }
+    if (isVertex && (ix < 0 || iy < 0 || iz < 0)) throw InputError(name + ": PLY vertex element lacks x, y or z");
+    if ((isFace || isStrip) && ilist < 0) throw InputError(name + ": PLY " + e.name + " element lacks vertex_indices");
+    if (isVertex) {
+      mesh.positions.reserve(e.count);
+      haveVertices = true;
+    }
+    for (std::size_t r = 0; r < e.count; ++r) {
+      Vec3 p = Vec3::Zero();
+      for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+        const PlyProperty& prop = e.properties[i];
+        if (!prop.isList) {
+          if (!ascii && !isVertex) {
+            bin.skip(plySize(prop.type));
+            continue;
+          }
+          const double v = readValue(prop.type);
+          if (i == ix) p.x() = v;
+          else if (i == iy) p.y() = v;
+          else if (i == iz) p.z() = v;
+          continue;
+        }
+        const double countValue = readValue(prop.countType);
+        if (countValue < 0 || countValue > 1e9) throw InputError(name + ": bad PLY list length");
+        const std::size_t count = static_cast<std::size_t>(countValue);
+        if (i != ilist) {
+          if (ascii) {
+            for (std::size_t k = 0; k < count; ++k) text.number();
+          } else {
+            bin.skip(count * plySize(prop.type));
+          }
+          continue;
+        }
+        poly.clear();
+        poly.reserve(count);
+        for (std::size_t k = 0; k < count; ++k) {
+          const double idx = readValue(prop.type);
+          if (isStrip && idx == -1) {
+            poly.push_back(-1);
+            continue;
+          }
+          if (!haveVertices || idx < 0 || idx >= static_cast<double>(mesh.positions.size()) ||
+              idx != std::floor(idx)) {
+            throw InputError(name + ": face index " + std::to_string(static_cast<long long>(idx)) +
+                             " out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
+          }
+          poly.push_back(static_cast<int>(idx));
+        }
+        if (isFace) {
+          if (poly.size() < 3) throw InputError(name + ": PLY face with fewer than 3 vertices");
+          addPolygon(poly, mesh);
+        } else {
+          // Triangle strips with -1 restarts; odd triangles are flipped to keep the orientation.
+          std::size_t start = 0;
+          for (std::size_t k = 0; k <= poly.size(); ++k) {
+            if (k == poly.size() || poly[k] == -1) {
+              for (std::size_t j = start; j + 2 < k; ++j) {
+                const int a = poly[j], b = poly[j + 1], c = poly[j + 2];
+                if (((j - start) & 1) == 0) mesh.triangles.push_back({a, b, c});
+                else mesh.triangles.push_back({b, a, c});
+              }
+              start = k + 1;
+            }
+          }
+        }
+      }
+      if (isVertex) mesh.positions.push_back(p);
+    }
+  }
+  return mesh;
+}
+
+// ---------------------------------------------------------------------------------------------
+IndexedMesh readOff(std::string_view data, const std::string& name) {
+  requireTextContent(data, name, "OFF");
+  TextCursor in(data, name);
+  in.skipSpace(true);
+  const std::string_view magic = in.token();
+  if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF") {
+    throw InputError(name + ": not an OFF file (missing OFF header)");
+  }
+  if (magic != "OFF" && magic != "COFF" && magic != "NOFF" && magic != "CNOFF") {
+    throw InputError(name + ": unsupported OFF variant '" + std::string(magic) + "'");
+  }
+  const bool normals = magic.find('N') != std::string_view::npos;
+  const bool colors = magic.front() == 'C';
+  in.skipSpace(true);
+  const long long nv = in.integer();
+  in.skipSpace(true);
+  const long long nf = in.integer();
+  in.skipSpace(true);
+  in.integer();  // edge count, unused
+  if (nv < 0 || nf < 0) in.fail("negative element counts");
+  IndexedMesh mesh;
+  mesh.positions.reserve(static_cast<std::size_t>(nv));
+  for (long long i = 0; i < nv; ++i) {
+    in.skipSpace(true);
+    if (in.atEnd()) throw InputError(name + ": truncated OFF file (vertex " + std::to_string(i) + ")");
+    const double x = in.number(), y = in.number(), z = in.number();
+    mesh.positions.emplace_back(x, y, z);
+    if (normals || colors) in.skipLine();
+  }
+  std::vector<int> poly;
+  for (long long f = 0; f < nf; ++f) {
+    in.skipSpace(true);
+    if (in.atEnd()) throw InputError(name + ": truncated OFF file (face " + std::to_string(f) + ")");
+    const long long n = in.integer();
+    if (n < 3) in.fail("face with fewer than 3 vertices");
+    poly.clear();
+    for (long long k = 0; k < n; ++k) {
+      const long long idx = in.integer();
+      if (idx < 0 || idx >= nv) in.fail("face index " + std::to_string(idx) + " out of range");
+      poly.push_back(static_cast<int>(idx));
+    }
+    addPolygon(poly, mesh);
+    in.skipLine();  // optional colour
+  }
+  return mesh;
+}
+
+// ---------------------------------------------------------------------------------------------
+IndexedMesh readStl(std::string_view data, const std::string& name) {
+  IndexedMesh mesh;
+  // Binary STL: 80-byte header, uint32 count, 50 bytes per triangle.
+  if (data.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, data.data() + 80, 4);
+    if (data.size() == 84 + 50ull * n) {
+      mesh.positions.reserve(3ull * n);
+      for (std::uint32_t t = 0; t < n; ++t) {
+        const char* rec = data.data() + 84 + 50ull * t + 12;
+        for (int k = 0; k < 3; ++k) {
+          float xyz[3];
+          std::memcpy(xyz, rec + 12 * k, 12);
+          mesh.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
+        }
+        const int b = static_cast<int>(3 * t);
+        mesh.triangles.push_back({b, b + 1, b + 2});
+      }
+      return mesh;
+    }
+  }
+  if (data.substr(0, 5) != "solid") {
+    if (data.size() >= 84) throw InputError(name + ": truncated or corrupt binary STL file");
+    throw InputError(name + ": not an STL file");
+  }
+  requireTextContent(data, name, "STL");
+  TextCursor in(data, name);
+  std::vector<int> poly;
+  while (true) {
+    in.skipSpace(false);
+    if (in.atEnd()) break;
+    const std::string_view key = in.token();
+    if (key == "vertex") {
+      const double x = in.number(), y = in.number(), z = in.number();
+      poly.push_back(static_cast<int>(mesh.positions.size()));
+      mesh.positions.emplace_back(x, y, z);
+    } else if (key == "endloop") {
+      if (poly.size() < 3) in.fail("facet with fewer than 3 vertices");
+      addPolygon(poly, mesh);
+      poly.clear();
+    }
+    in.skipLine();
+  }
+  return mesh;
+}
+
+}  // namespace
+
+MeshFormat meshFormatFromPath(const std::string& path) {
+  const std::string ext = lower(fs::path(path).extension().string());
+  if (ext == ".obj") return MeshFormat::kObj;
+  if (ext == ".ply") return MeshFormat::kPly;
+  if (ext == ".off") return MeshFormat::kOff;
+  if (ext == ".stl") return MeshFormat::kStl;
+  throw UsageError(path + ": unknown mesh format '" + ext + "' (use .obj, .ply, .off or .stl)");
+}
+
+IndexedMesh readMeshFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
+  MeshFormat format;
+  try {
+    format = meshFormatFromPath(path);
+  } catch (const UsageError& e) {
+    throw InputError(e.what());
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open for reading");
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path + ": read error");
+  if (data.empty()) throw InputError(path + ": empty file");
+
+  IndexedMesh mesh;
+  switch (format) {
+    case MeshFormat::kObj: mesh = readObj(data, path); break;
+    case MeshFormat::kPly: mesh = readPly(data, path); break;
+    case MeshFormat::kOff: mesh = readOff(data, path); break;
+    case MeshFormat::kStl: mesh = readStl(data, path); break;
+  }
+
+  // Validation common to every format.
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    if (!mesh.positions[v].allFinite()) {
+      throw InputError(path + ": vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+    }
+  }
+  if (mesh.triangles.empty()) {
+    if (mesh.positions.empty()) throw InputError(path + ": no vertices and no faces");
+    throw InputError(path + ": no faces (" + std::to_string(mesh.positions.size()) +
+                     " vertices: a point cloud, not a mesh)");
+  }
+  return mesh;
+}
+
+}  // namespace symremesh

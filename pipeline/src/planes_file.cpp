@@ -1,0 +1,97 @@
+#include "symremesh/pipeline/planes_file.h"
+
+#include "symremesh/core/errors.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace symremesh {
+
+std::vector<SymmetryPlane> parsePlanes(const nlohmann::json& doc, const std::string& path) {
+  if (!doc.is_object() || !doc.contains("planes") || !doc["planes"].is_array()) {
+    throw InputError(path + ": planes file needs an object with a \"planes\" array");
+  }
+  std::vector<SymmetryPlane> planes;
+  int index = 0;
+  for (const auto& p : doc["planes"]) {
+    const std::string where = path + ": plane " + std::to_string(index++);
+    if (!p.is_object()) throw InputError(where + " is not an object");
+    if (!p.contains("normal") || !p["normal"].is_array() || p["normal"].size() != 3) {
+      throw InputError(where + ": \"normal\" must be an array of 3 numbers");
+    }
+    if (!p.contains("offset") || !p["offset"].is_number()) {
+      throw InputError(where + ": \"offset\" must be a number");
+    }
+    Vec3 n;
+    for (int k = 0; k < 3; ++k) {
+      if (!p["normal"][k].is_number()) throw InputError(where + ": \"normal\" must be numbers");
+      n[k] = p["normal"][k].get<double>();
+    }
+    if (!n.allFinite() || n.norm() < 1e-12) throw InputError(where + ": normal is zero or not finite");
+    SymmetryPlane sp;
+    sp.plane = Plane(n, p["offset"].get<double>());
+    auto number = [&](const char* key, double fallback) {
+      if (!p.contains(key)) return fallback;
+      if (!p[key].is_number()) throw InputError(where + ": \"" + key + "\" must be a number");
+      return p[key].get<double>();
+    };
+    sp.score = number("score", 1.0);
+    sp.support = number("support", 1.0);
+    sp.residual = number("residual", 0.0);
+    planes.push_back(std::move(sp));
+  }
+  return planes;
+}
+
+std::vector<SymmetryPlane> readPlanesFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open for reading");
+  nlohmann::json doc;
+  try {
+    in >> doc;
+  } catch (const nlohmann::json::exception& e) {
+    std::string msg = e.what();
+    throw InputError(path + ": malformed JSON (" + msg.substr(0, 120) + ")");
+  }
+  return parsePlanes(doc, path);
+}
+
+nlohmann::json planesToJson(const std::vector<SymmetryPlane>& planes) {
+  nlohmann::json arr = nlohmann::json::array();
+  for (const SymmetryPlane& p : planes) {
+    const Vec3& n = p.plane.normal();
+    arr.push_back({{"normal", {n.x(), n.y(), n.z()}},
+                   {"offset", p.plane.offset()},
+                   {"score", p.score},
+                   {"support", p.support},
+                   {"residual", p.residual}});
+  }
+  return arr;
+}
+
+SymmetryPlane parsePlaneArgument(const std::string& text) {
+  std::istringstream in(text);
+  double v[4];
+  char comma = ',';
+  for (int k = 0; k < 4; ++k) {
+    if (k > 0) in >> comma;
+    in >> v[k];
+    if (!in || comma != ',') throw UsageError("--plane '" + text + "': expected nx,ny,nz,d");
+  }
+  in >> std::ws;
+  if (!in.eof()) throw UsageError("--plane '" + text + "': expected nx,ny,nz,d");
+  const Vec3 n(v[0], v[1], v[2]);
+  if (!n.allFinite() || n.norm() < 1e-12 || !std::isfinite(v[3])) {
+    throw UsageError("--plane '" + text + "': the normal must be finite and non-zero");
+  }
+  SymmetryPlane sp;
+  sp.plane = Plane(n, v[3]);
+  return sp;
+}
+
+}  // namespace symremesh

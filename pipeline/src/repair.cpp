@@ -1,0 +1,236 @@
+// Soup → 2-manifold oriented Surface_mesh. Phases: weld (spatial hash, tolerance relative to the
+// diagonal), drop degenerate and duplicate faces, orient and split non-manifold simplices (CGAL
+// Polygon_mesh_processing::orient_polygon_soup), build the mesh, orient closed components outward.
+#include "symremesh/pipeline/repair.h"
+
+#include "symremesh/core/errors.h"
+
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace symremesh {
+namespace {
+
+struct CellHash {
+  std::size_t operator()(const std::array<long long, 3>& c) const {
+    std::size_t h = static_cast<std::size_t>(c[0]) * 73856093u;
+    h ^= static_cast<std::size_t>(c[1]) * 19349663u;
+    h ^= static_cast<std::size_t>(c[2]) * 83492791u;
+    return h;
+  }
+};
+
+// Maps every vertex to a representative within `tol` (first come, first served, deterministic).
+std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, const Vec3& origin) {
+  std::vector<int> rep(pts.size());
+  if (tol <= 0.0) {
+    std::map<std::array<double, 3>, int> exact;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      auto [it, inserted] = exact.emplace(std::array<double, 3>{pts[i].x(), pts[i].y(), pts[i].z()},
+                                          static_cast<int>(i));
+      rep[i] = it->second;
+    }
+    return rep;
+  }
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> cells;
+  cells.reserve(pts.size());
+  const double tol2 = tol * tol;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vec3 q = (pts[i] - origin) / tol;
+    const std::array<long long, 3> c{static_cast<long long>(std::floor(q.x())),
+                                     static_cast<long long>(std::floor(q.y())),
+                                     static_cast<long long>(std::floor(q.z()))};
+    int found = -1;
+    for (long long dx = -1; dx <= 1 && found < 0; ++dx)
+      for (long long dy = -1; dy <= 1 && found < 0; ++dy)
+        for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
+          auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (int j : it->second) {
+            if ((pts[j] - pts[i]).squaredNorm() <= tol2) {
+              found = j;
+              break;
+            }
+          }
+        }
+    if (found >= 0) {
+      rep[i] = found;
+    } else {
+      rep[i] = static_cast<int>(i);
+      cells[c].push_back(static_cast<int>(i));
+    }
+  }
+  return rep;
+}
+
+}  // namespace
+
+void RepairOptions::validate() const {
+  if (!(weldTolerance >= 0.0 && weldTolerance < 0.1)) {
+    throw UsageError("weld tolerance must be in [0, 0.1) of the bounding-box diagonal");
+  }
+}
+
+bool RepairReport::changedAnything() const {
+  return weldedVertices || unreferencedVertices || degenerateFaces || duplicateFaces ||
+         reorientedFaces || splitVertices;
+}
+
+std::string RepairReport::summary() const {
+  std::ostringstream s;
+  s << "repair: " << inputFaces << " faces in, " << outputFaces << " out; welded " << weldedVertices
+    << " vertices, dropped " << unreferencedVertices << " unused vertices, " << degenerateFaces
+    << " degenerate and " << duplicateFaces << " duplicate faces, flipped " << reorientedFaces
+    << " faces, split " << splitVertices << " non-manifold vertex copies; " << components
+    << (components == 1 ? " component, " : " components, ") << borderEdges << " border edges";
+  return s.str();
+}
+
+RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
+  options.validate();
+  RepairResult result;
+  RepairReport& report = result.report;
+  report.inputVertices = static_cast<long>(soup.numVertices());
+  report.inputFaces = static_cast<long>(soup.numFaces());
+  if (soup.triangles.empty()) throw InputError("mesh has no faces");
+  for (const auto& t : soup.triangles)
+    for (int v : t)
+      if (v < 0 || v >= static_cast<int>(soup.numVertices())) throw InputError("face index out of range");
+
+  // 1. Weld, relative to the diagonal of the referenced vertices.
+  const BoundingBox box = boundingBox(soup.positions);
+  const double diag = box.diagonal();
+  if (!(diag > 0.0) || !std::isfinite(diag)) {
+    throw InputError("all faces are degenerate (the mesh has zero extent)");
+  }
+  const std::vector<int> rep = weldVertices(soup.positions, options.weldTolerance * diag, box.min);
+  for (std::size_t i = 0; i < rep.size(); ++i) report.weldedVertices += rep[i] != static_cast<int>(i);
+
+  // 2. Drop degenerate faces (repeated vertex or no area relative to the longest edge) and
+  //    duplicates (same vertex set, either orientation).
+  std::vector<std::array<int, 3>> faces;
+  faces.reserve(soup.numFaces());
+  std::unordered_map<std::array<long long, 3>, int, CellHash> seen;
+  seen.reserve(soup.numFaces());
+  for (const auto& t0 : soup.triangles) {
+    const std::array<int, 3> t{rep[t0[0]], rep[t0[1]], rep[t0[2]]};
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++report.degenerateFaces;
+      continue;
+    }
+    const Vec3& a = soup.positions[t[0]];
+    const Vec3& b = soup.positions[t[1]];
+    const Vec3& c = soup.positions[t[2]];
+    const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (!((b - a).cross(c - a).norm() > 1e-12 * longest2)) {
+      ++report.degenerateFaces;
+      continue;
+    }
+    std::array<long long, 3> key{t[0], t[1], t[2]};
+    std::sort(key.begin(), key.end());
+    if (!seen.emplace(key, 1).second) {
+      ++report.duplicateFaces;
+      continue;
+    }
+    faces.push_back(t);
+  }
+  if (faces.empty()) throw InputError("all faces are degenerate");
+
+  // Compact the vertices.
+  std::vector<int> newIndex(soup.numVertices(), -1);
+  std::vector<Point3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  polygons.reserve(faces.size());
+  for (const auto& t : faces) {
+    std::vector<std::size_t> poly(3);
+    for (int k = 0; k < 3; ++k) {
+      if (newIndex[t[k]] < 0) {
+        newIndex[t[k]] = static_cast<int>(points.size());
+        points.push_back(toPoint3(soup.positions[t[k]]));
+      }
+      poly[k] = static_cast<std::size_t>(newIndex[t[k]]);
+    }
+    polygons.push_back(std::move(poly));
+  }
+  report.unreferencedVertices =
+      static_cast<long>(soup.numVertices()) - report.weldedVertices - static_cast<long>(points.size());
+
+  // 3. Orient; non-manifold edges and vertices are split by duplicating points.
+  const std::size_t pointsBefore = points.size();
+  const std::vector<std::vector<std::size_t>> before = polygons;
+  PMP::orient_polygon_soup(points, polygons);
+  report.splitVertices = static_cast<long>(points.size() - pointsBefore);
+  // A polygon was flipped when its (point-copy-resolved) cyclic order reversed.
+  std::map<std::array<double, 3>, std::size_t> original;
+  if (report.splitVertices > 0) {
+    for (std::size_t i = 0; i < pointsBefore; ++i)
+      original.emplace(std::array<double, 3>{points[i].x(), points[i].y(), points[i].z()}, i);
+  }
+  auto resolve = [&](std::size_t i) {
+    if (i < pointsBefore) return i;
+    auto it = original.find({points[i].x(), points[i].y(), points[i].z()});
+    return it == original.end() ? i : it->second;
+  };
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    const auto& p = polygons[f];
+    const auto& q = before[f];
+    const std::size_t a = resolve(p[0]), b = resolve(p[1]);
+    for (int k = 0; k < 3; ++k) {
+      if (q[k] == a) {
+        report.reorientedFaces += q[(k + 1) % 3] != b;
+        break;
+      }
+    }
+  }
+
+  // 4. Build the mesh; split any remaining non-manifold vertex.
+  SurfaceMesh& mesh = result.mesh;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  report.splitVertices += static_cast<long>(PMP::duplicate_non_manifold_vertices(mesh));
+
+  // 5. Closed components face outward (positive signed volume).
+  auto fcc = mesh.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:cc", 0).first;
+  const std::size_t ncc = PMP::connected_components(mesh, fcc);
+  report.components = static_cast<long>(ncc);
+  std::vector<double> volume(ncc, 0.0);
+  std::vector<bool> closed(ncc, true);
+  for (auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    const Vec3 a = toVec3(mesh.point(mesh.source(h)));
+    const Vec3 b = toVec3(mesh.point(mesh.target(h)));
+    const Vec3 c = toVec3(mesh.point(mesh.target(mesh.next(h))));
+    const Vec3 o = box.center();
+    volume[fcc[f]] += (a - o).dot((b - o).cross(c - o));
+  }
+  for (auto h : mesh.halfedges()) {
+    if (mesh.is_border(h)) {
+      closed[fcc[mesh.face(mesh.opposite(h))]] = false;
+      ++report.borderEdges;
+    }
+  }
+  std::vector<SurfaceMesh::Face_index> flip;
+  for (auto f : mesh.faces())
+    if (closed[fcc[f]] && volume[fcc[f]] < 0.0) flip.push_back(f);
+  if (!flip.empty()) {
+    PMP::reverse_face_orientations(flip, mesh);
+    report.reorientedFaces += static_cast<long>(flip.size());
+  }
+  mesh.remove_property_map(fcc);
+  report.outputVertices = static_cast<long>(mesh.number_of_vertices());
+  report.outputFaces = static_cast<long>(mesh.number_of_faces());
+  if (mesh.number_of_faces() == 0) throw InputError("no usable faces after repair");
+  return result;
+}
+
+}  // namespace symremesh

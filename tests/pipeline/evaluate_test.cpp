@@ -1,0 +1,70 @@
+// Evaluation on known cases: a mesh against itself is 0; a shifted copy gives the shift; an exact
+// mirror-symmetric mesh has zero symmetry error; validity flags.
+#include "shapes.h"
+
+#include "symremesh/pipeline/evaluate.h"
+
+#include <gtest/gtest.h>
+
+using namespace symremesh;
+
+TEST(Evaluate, MeshAgainstItselfIsZero) {
+  const IndexedMesh m = test::symmetricBlob(3);
+  EvaluateOptions o;
+  o.samples = 5000;
+  const EvaluateResult r = evaluate(m, m, {Plane(Vec3::UnitX(), 0.0)}, o);
+  EXPECT_LT(r.rmsd, 1e-12);
+  EXPECT_LT(r.hausdorff, 1e-12);
+  EXPECT_LT(r.symmetryErrorResult[0], 1e-9);  // exactly symmetric about x = 0
+  EXPECT_TRUE(r.result.manifold);
+  EXPECT_TRUE(r.result.closed);
+  ASSERT_TRUE(r.result.selfIntersecting.has_value());
+  EXPECT_FALSE(*r.result.selfIntersecting);
+}
+
+TEST(Evaluate, ShiftedCopyGivesTheShift) {
+  // An open flat patch shifted along its normal: every distance equals the shift.
+  const IndexedMesh a = test::gridPatch(20);
+  IndexedMesh b = a;
+  const double shift = 0.01;
+  for (Vec3& p : b.positions) p.z() += shift;
+  EvaluateOptions o;
+  o.samples = 4000;
+  const EvaluateResult r = evaluate(a, b, {}, o);
+  EXPECT_NEAR(r.rmsd * r.diagonal, shift, 1e-9);
+  EXPECT_NEAR(r.hausdorff * r.diagonal, shift, 1e-9);
+  EXPECT_FALSE(r.result.closed);
+}
+
+TEST(Evaluate, AsymmetryIsMeasured) {
+  const IndexedMesh m = test::symmetricBlob(3);
+  EvaluateOptions o;
+  o.samples = 4000;
+  const double e = symmetryError(m, Plane(Vec3(1, 0.3, 0), 0.0), o.samples, 1);
+  EXPECT_GT(e, 1e-3);
+}
+
+TEST(Evaluate, FlagsNonManifoldAndMisoriented) {
+  IndexedMesh m = test::icosphere(1);
+  std::swap(m.triangles[0][0], m.triangles[0][1]);
+  MeshStats s = meshStats(m, true);
+  EXPECT_TRUE(s.manifold);
+  EXPECT_FALSE(s.oriented);
+  EXPECT_FALSE(s.selfIntersecting.has_value());
+  IndexedMesh fan;
+  fan.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}};
+  fan.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  s = meshStats(fan, false);
+  EXPECT_EQ(s.nonManifoldEdges, 1);
+  EXPECT_FALSE(s.manifold);
+}
+
+TEST(Evaluate, DetectsSelfIntersections) {
+  const IndexedMesh a = test::icosphere(2);
+  IndexedMesh b = a;
+  for (Vec3& p : b.positions) p += Vec3(0.5, 0, 0);
+  const MeshStats s = meshStats(test::combined(a, b), true);
+  ASSERT_TRUE(s.selfIntersecting.has_value());
+  EXPECT_TRUE(*s.selfIntersecting);
+  EXPECT_EQ(s.components, 2);
+}

@@ -1,0 +1,192 @@
+// Read/write round trips for every format, and every kind of bad input.
+#include "shapes.h"
+#include "test_paths.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/pipeline/mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace symremesh;
+
+namespace {
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+void expectSameMesh(const IndexedMesh& a, const IndexedMesh& b, double tol) {
+  ASSERT_EQ(a.numVertices(), b.numVertices());
+  ASSERT_EQ(a.numFaces(), b.numFaces());
+  for (std::size_t v = 0; v < a.numVertices(); ++v) EXPECT_LE((a.positions[v] - b.positions[v]).norm(), tol);
+  for (std::size_t f = 0; f < a.numFaces(); ++f) EXPECT_EQ(a.triangles[f], b.triangles[f]);
+}
+
+std::string expectInputError(const std::string& path) {
+  try {
+    readMeshFile(path);
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;  // names the file
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;  // one line
+    return msg;
+  }
+  ADD_FAILURE() << "no InputError for " << path;
+  return "";
+}
+
+class MeshIo : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test::makeTempDir("io"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  std::string dir_;
+};
+
+}  // namespace
+
+TEST_F(MeshIo, RoundTripEveryWritableFormat) {
+  const IndexedMesh mesh = test::symmetricBlob(2);
+  for (const char* ext : {".obj", ".ply", ".off"}) {
+    const std::string p = path(std::string("blob") + ext);
+    writeMeshFile(p, mesh);
+    expectSameMesh(mesh, readMeshFile(p), 0.0);  // shortest round-trip text and doubles: exact
+  }
+}
+
+TEST_F(MeshIo, ReadsAsciiPlyWithExtraPropertiesAndPolygons) {
+  writeText(path("a.ply"),
+            "ply\nformat ascii 1.0\ncomment x\nelement vertex 5\nproperty float x\nproperty float y\n"
+            "property float z\nproperty uchar red\nelement face 2\nproperty list uchar int vertex_indices\n"
+            "property int flags\nend_header\n0 0 0 1\n1 0 0 2\n1 1 0 3\n0 1 0 4\n0.5 0.5 1 5\n"
+            "4 0 1 2 3 7\n3 0 1 4 8\n");
+  const IndexedMesh m = readMeshFile(path("a.ply"));
+  EXPECT_EQ(m.numVertices(), 5u);
+  EXPECT_EQ(m.numFaces(), 3u);  // the quad fanned into two triangles
+  EXPECT_EQ(m.triangles[2], (std::array<int, 3>{0, 1, 4}));
+}
+
+TEST_F(MeshIo, ReadsBigEndianPlyTristrips) {
+  // Stanford-style: big-endian floats and a tristrips element with -1 restarts.
+  std::string data =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+      "property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n";
+  auto putBe = [&data](const void* p, int n) {
+    const char* c = static_cast<const char*>(p);
+    for (int k = n - 1; k >= 0; --k) data.push_back(c[k]);
+  };
+  const float xyz[5][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}};
+  for (const auto& v : xyz)
+    for (float c : v) putBe(&c, 4);
+  const std::int32_t strip[] = {6, 0, 1, 2, 3, -1, 3};  // count then 0 1 2 3 | 3 (a lone index)
+  for (std::int32_t s : strip) putBe(&s, 4);
+  writeText(path("s.ply"), data);
+  const IndexedMesh m = readMeshFile(path("s.ply"));
+  ASSERT_EQ(m.numFaces(), 2u);
+  EXPECT_EQ(m.triangles[0], (std::array<int, 3>{0, 1, 2}));
+  EXPECT_EQ(m.triangles[1], (std::array<int, 3>{2, 1, 3}));  // odd strip triangle flipped
+  EXPECT_FLOAT_EQ(static_cast<float>(m.positions[4].x()), 2.0f);
+}
+
+TEST_F(MeshIo, ReadsObjVariants) {
+  writeText(path("q.obj"),
+            "# comment\nmtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+            "usemtl m\nf 1/1/1 2/1/1 3/1/1 4/1/1\nf -4 -3 -1\n");
+  const IndexedMesh m = readMeshFile(path("q.obj"));
+  EXPECT_EQ(m.numVertices(), 4u);
+  ASSERT_EQ(m.numFaces(), 3u);
+  EXPECT_EQ(m.triangles[2], (std::array<int, 3>{0, 1, 3}));
+}
+
+TEST_F(MeshIo, ReadsAsciiAndBinaryStl) {
+  writeText(path("a.stl"),
+            "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+            "endloop\nendfacet\nendsolid t\n");
+  EXPECT_EQ(readMeshFile(path("a.stl")).numFaces(), 1u);
+  std::string bin(80, ' ');
+  const std::uint32_t n = 2;
+  bin.append(reinterpret_cast<const char*>(&n), 4);
+  for (int t = 0; t < 2; ++t) {
+    const float rec[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, float(t)};
+    bin.append(reinterpret_cast<const char*>(rec), 48);
+    bin.append(2, '\0');
+  }
+  writeText(path("b.stl"), bin);
+  const IndexedMesh m = readMeshFile(path("b.stl"));
+  EXPECT_EQ(m.numFaces(), 2u);
+  EXPECT_EQ(m.numVertices(), 6u);  // a soup: repair welds it
+}
+
+TEST_F(MeshIo, ReadsOffWithComments) {
+  writeText(path("c.off"), "OFF\n# c\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 2 3 255 0 0\n");
+  EXPECT_EQ(readMeshFile(path("c.off")).numFaces(), 3u);
+}
+
+TEST_F(MeshIo, BadInputsGiveOneLineErrorsNamingTheFile) {
+  expectInputError(path("missing.obj"));
+  fs::create_directories(path("folder.obj"));
+  expectInputError(path("folder.obj"));
+  writeText(path("empty.ply"), "");
+  EXPECT_NE(expectInputError(path("empty.ply")).find("empty"), std::string::npos);
+  std::string garbage;
+  for (int i = 0; i < 5000; ++i) garbage.push_back(static_cast<char>((i * 7919) % 256));
+  for (const char* ext : {".obj", ".ply", ".off", ".stl"}) {
+    writeText(path(std::string("garbage") + ext), garbage);
+    expectInputError(path(std::string("garbage") + ext));
+  }
+  // Truncated binary PLY.
+  const IndexedMesh blob = test::icosphere(1);
+  writeMeshFile(path("full.ply"), blob);
+  std::ifstream in(path("full.ply"), std::ios::binary);
+  std::string full((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  writeText(path("trunc.ply"), full.substr(0, full.size() - 37));
+  EXPECT_NE(expectInputError(path("trunc.ply")).find("truncated"), std::string::npos);
+  // NaN / infinite coordinates.
+  writeText(path("nan.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(expectInputError(path("nan.obj")).find("NaN"), std::string::npos);
+  writeText(path("inf.off"), "OFF\n3 1 0\n0 0 0\n1e999 0 0\n0 1 0\n3 0 1 2\n");
+  expectInputError(path("inf.off"));
+  // Face index out of range.
+  writeText(path("range.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  EXPECT_NE(expectInputError(path("range.obj")).find("out of range"), std::string::npos);
+  writeText(path("range.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  expectInputError(path("range.off"));
+  // A point cloud.
+  writeText(path("cloud.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+            "property float z\nend_header\n0 0 0\n1 1 1\n");
+  EXPECT_NE(expectInputError(path("cloud.ply")).find("point cloud"), std::string::npos);
+  // Unknown extension.
+  writeText(path("mesh.xyz"), "0 0 0\n");
+  expectInputError(path("mesh.xyz"));
+}
+
+TEST_F(MeshIo, WritesPlyAttributes) {
+  const IndexedMesh mesh = test::icosphere(1);
+  MeshAttributes a;
+  a.faceIdName = "proxy";
+  for (std::size_t f = 0; f < mesh.numFaces(); ++f) {
+    a.faceIds.push_back(static_cast<int>(f % 5));
+    a.faceColors.push_back({10, 20, 30});
+  }
+  a.vertexValueName = "deviation";
+  a.vertexValues.assign(mesh.numVertices(), 0.5f);
+  writeMeshFile(path("attr.ply"), mesh, a);
+  expectSameMesh(mesh, readMeshFile(path("attr.ply")), 0.0);  // extra properties skipped
+}
+
+TEST_F(MeshIo, ReadsSharedMeshes) {
+  SYMREMESH_REQUIRE_SHARED_MESH(bunny, "stanford-bunny.obj");
+  EXPECT_EQ(readMeshFile(bunny).numFaces(), 69451u);
+  SYMREMESH_REQUIRE_SHARED_MESH(igea, "igea.ply");
+  EXPECT_EQ(readMeshFile(igea).numFaces(), 268686u);
+  SYMREMESH_REQUIRE_SHARED_MESH(small, "bunny-small.off");
+  EXPECT_EQ(readMeshFile(small).numFaces(), 6966u);
+}

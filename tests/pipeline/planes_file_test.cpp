@@ -1,0 +1,53 @@
+#include "test_paths.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/pipeline/atomic_file.h"
+#include "symremesh/pipeline/planes_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace symremesh;
+
+TEST(PlanesFile, RoundTripAndExtraFields) {
+  const std::string dir = test::makeTempDir("planes");
+  SymmetryPlane p;
+  p.plane = Plane(Vec3(0, 2, 0), 4.0);  // normalised to (0,1,0), 2
+  p.score = 0.9;
+  p.support = 0.7;
+  nlohmann::json doc = {{"planes", planesToJson({p})}, {"version", 1}};
+  doc["planes"][0]["extra"] = "kept";
+  writeTextFileAtomically(dir + "/p.json", doc.dump());
+  const auto planes = readPlanesFile(dir + "/p.json");
+  ASSERT_EQ(planes.size(), 1u);
+  EXPECT_NEAR(planes[0].plane.normal().y(), 1.0, 1e-15);
+  EXPECT_NEAR(planes[0].plane.offset(), 2.0, 1e-15);
+  EXPECT_DOUBLE_EQ(planes[0].score, 0.9);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlanesFile, BadFilesAreInputErrors) {
+  const std::string dir = test::makeTempDir("badplanes");
+  const char* cases[] = {"{not json", "[]", "{\"planes\": 3}", "{\"planes\": [{\"offset\": 1}]}",
+                         "{\"planes\": [{\"normal\": [0,0,0], \"offset\": 1}]}",
+                         "{\"planes\": [{\"normal\": [1,0], \"offset\": 1}]}",
+                         "{\"planes\": [{\"normal\": [1,0,0]}]}"};
+  int i = 0;
+  for (const char* text : cases) {
+    const std::string path = dir + "/p" + std::to_string(i++) + ".json";
+    writeTextFileAtomically(path, text);
+    EXPECT_THROW(readPlanesFile(path), InputError) << text;
+  }
+  EXPECT_THROW(readPlanesFile(dir + "/none.json"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlanesFile, PlaneArgument) {
+  const SymmetryPlane p = parsePlaneArgument("1,0,0,0.5");
+  EXPECT_DOUBLE_EQ(p.plane.offset(), 0.5);
+  EXPECT_THROW(parsePlaneArgument("1,0,0"), UsageError);
+  EXPECT_THROW(parsePlaneArgument("0,0,0,1"), UsageError);
+  EXPECT_THROW(parsePlaneArgument("1,0,0,1,2"), UsageError);
+  EXPECT_THROW(parsePlaneArgument("a,b,c,d"), UsageError);
+}

@@ -1,0 +1,138 @@
+// Repair: soups weld, non-manifold configurations split, holes and components are kept, closed
+// components face outward, and tolerances scale with the mesh.
+#include "shapes.h"
+#include "test_paths.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/pipeline/evaluate.h"
+#include "symremesh/pipeline/mesh_io.h"
+#include "symremesh/pipeline/repair.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace symremesh;
+
+namespace {
+
+IndexedMesh toSoup(const IndexedMesh& m) {
+  IndexedMesh soup;
+  for (const auto& t : m.triangles) {
+    const int b = static_cast<int>(soup.positions.size());
+    for (int v : t) soup.positions.push_back(m.positions[v]);
+    soup.triangles.push_back({b, b + 1, b + 2});
+  }
+  return soup;
+}
+
+void expectValid(const SurfaceMesh& mesh, bool closed) {
+  const MeshStats s = meshStats(toIndexedMesh(mesh), false);
+  EXPECT_TRUE(s.manifold);
+  EXPECT_TRUE(s.oriented);
+  EXPECT_EQ(s.closed, closed);
+  EXPECT_EQ(s.degenerateFaces, 0);
+  EXPECT_TRUE(mesh.is_valid());
+}
+
+}  // namespace
+
+TEST(Repair, WeldsAPolygonSoup) {
+  const IndexedMesh sphere = test::icosphere(3);
+  const RepairResult r = repairMesh(toSoup(sphere));
+  EXPECT_EQ(r.report.outputVertices, static_cast<long>(sphere.numVertices()));
+  EXPECT_EQ(r.report.outputFaces, static_cast<long>(sphere.numFaces()));
+  EXPECT_EQ(r.report.weldedVertices, static_cast<long>(3 * sphere.numFaces() - sphere.numVertices()));
+  EXPECT_EQ(r.report.components, 1);
+  expectValid(r.mesh, true);
+}
+
+TEST(Repair, WorksAtHugeAndTinyScales) {
+  for (double scale : {1e12, 1e-9}) {
+    IndexedMesh soup = toSoup(test::icosphere(2));
+    for (Vec3& p : soup.positions) p = p * scale + Vec3::Constant(3.0 * scale);
+    const RepairResult r = repairMesh(soup);
+    EXPECT_EQ(r.report.outputFaces, 320) << scale;
+    EXPECT_EQ(r.report.degenerateFaces, 0) << scale;
+    expectValid(r.mesh, true);
+  }
+}
+
+TEST(Repair, DropsDegenerateAndDuplicateFaces) {
+  IndexedMesh m = test::gridPatch(4);
+  m.triangles.push_back(m.triangles[3]);                       // duplicate
+  m.triangles.push_back({m.triangles[5][2], m.triangles[5][1], m.triangles[5][0]});  // reversed duplicate
+  m.triangles.push_back({0, 0, 1});                            // repeated vertex
+  m.triangles.push_back({0, 1, 2});                            // collinear (grid row)
+  const RepairResult r = repairMesh(m);
+  EXPECT_EQ(r.report.duplicateFaces, 2);
+  EXPECT_EQ(r.report.degenerateFaces, 2);
+  EXPECT_EQ(r.report.outputFaces, 32);
+  expectValid(r.mesh, false);
+}
+
+TEST(Repair, SplitsANonManifoldFanAndBowtie) {
+  // Three triangles on one edge, plus two triangles meeting at a single vertex.
+  IndexedMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1},
+                 {2, 0, 0}, {3, 1, 0}, {3, -1, 0}};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, {1, 5, 6}, {1, 7, 5}};
+  const RepairResult r = repairMesh(m);
+  EXPECT_GT(r.report.splitVertices, 0);
+  EXPECT_EQ(r.report.outputFaces, 5);
+  expectValid(r.mesh, false);
+}
+
+TEST(Repair, OrientsInconsistentAndInwardFaces) {
+  IndexedMesh m = test::icosphere(2);
+  for (std::size_t f = 0; f < m.numFaces(); f += 3) std::swap(m.triangles[f][0], m.triangles[f][1]);
+  RepairResult r = repairMesh(m);
+  EXPECT_GT(r.report.reorientedFaces, 0);
+  expectValid(r.mesh, true);
+  // Outward: positive signed volume.
+  const IndexedMesh out = toIndexedMesh(r.mesh);
+  double vol = 0;
+  for (const auto& t : out.triangles)
+    vol += out.positions[t[0]].dot(out.positions[t[1]].cross(out.positions[t[2]]));
+  EXPECT_GT(vol, 0.0);
+}
+
+TEST(Repair, KeepsHolesAndThousandsOfComponents) {
+  IndexedMesh m = test::gridPatch(10);
+  m.triangles.erase(m.triangles.begin() + 90, m.triangles.begin() + 96);  // a hole
+  IndexedMesh all;
+  for (int i = 0; i < 2000; ++i) {
+    IndexedMesh piece = test::icosphere(0);
+    for (Vec3& p : piece.positions) p += Vec3(3.0 * (i % 50), 3.0 * (i / 50), 0.0);
+    all = test::combined(all, piece);
+  }
+  all = test::combined(all, m);
+  const RepairResult r = repairMesh(toSoup(all));
+  EXPECT_EQ(r.report.components, 2001);
+  EXPECT_EQ(r.report.outputFaces, static_cast<long>(all.numFaces()));
+  expectValid(r.mesh, false);
+}
+
+TEST(Repair, AllDegenerateIsAnInputError) {
+  IndexedMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  m.triangles = {{0, 1, 2}, {0, 0, 1}};
+  EXPECT_THROW(repairMesh(m), InputError);
+  m.positions = {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}};
+  EXPECT_THROW(repairMesh(m), InputError);
+}
+
+TEST(Repair, ShapeNetSoupsBecomeManifold) {
+  const std::string dir = test::sharedMeshesDir();
+  if (dir.empty()) GTEST_SKIP() << "shared meshes not available";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir + "/shapenet")) {
+    if (files >= (std::getenv("SYMREMESH_SANITIZE") ? 3 : 12)) break;
+    const RepairResult r = repairMesh(readMeshFile(entry.path().string()));
+    expectValid(r.mesh, r.report.borderEdges == 0);
+    EXPECT_GE(r.report.components, 1) << entry.path();
+    EXPECT_GT(r.report.outputFaces, 0) << entry.path();
+    ++files;
+  }
+  EXPECT_GT(files, 0);
+}
