@@ -9,9 +9,13 @@ add_library(symremesh_pipeline
   src/planes_file.cpp
   src/report.cpp
   src/demo_model.cpp
+  src/run.cpp
 )
 add_library(symremesh::pipeline ALIAS symremesh_pipeline)
 target_include_directories(symremesh_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(symremesh_pipeline
-  PUBLIC symremesh_core nlohmann_json::nlohmann_json
+  PUBLIC symremesh_core symremesh_detect symremesh_remesh nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb symremesh_flags)
+
+add_executable(symremesh cli/main.cpp cli/progress_printer.cpp)
+target_link_libraries(symremesh PRIVATE symremesh_pipeline CLI11::CLI11 symremesh_flags)

@@ -1,0 +1,222 @@
+// symremesh: the command line. It only parses options, fills the Options structs, calls the
+// libraries and maps errors to exit codes (0 ok, 1 processing failed, 2 usage, 3 invalid input,
+// 4 output not writable; docs/user-guide.md).
+#include "progress_printer.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/core/parallel.h"
+#include "symremesh/pipeline/atomic_file.h"
+#include "symremesh/pipeline/demo_model.h"
+#include "symremesh/pipeline/evaluate.h"
+#include "symremesh/pipeline/mesh_io.h"
+#include "symremesh/pipeline/planes_file.h"
+#include "symremesh/pipeline/report.h"
+#include "symremesh/pipeline/run.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace {
+
+using namespace symremesh;
+
+constexpr const char* kVersion = "symremesh 0.1.0";
+
+// Options shared by the subcommands, bound to CLI11.
+struct CommonArgs {
+  int threads = 0;
+  bool quiet = false;
+  bool force = false;
+};
+
+struct PlaneArgs {
+  std::string planesFile;
+  std::vector<std::string> planeStrings;
+  bool noSymmetry = false;
+};
+
+void addPlaneOptions(CLI::App* cmd, PlaneArgs& p, bool allowNoSymmetry) {
+  cmd->add_option("--planes", p.planesFile, "planes file (JSON, see docs/planes-file.md)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--plane", p.planeStrings, "a symmetry plane nx,ny,nz,d (n.x = d); repeatable");
+  if (allowNoSymmetry) cmd->add_flag("--no-symmetry", p.noSymmetry, "plain VSA: use no symmetry plane");
+}
+
+void addRemeshOptions(CLI::App* cmd, RemeshOptions& r, std::string& proxyMap) {
+  PartitionOptions& p = r.partition;
+  cmd->add_option("--proxies,-k", p.proxies, "number of proxies (planar regions)")
+      ->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd->add_option("--iterations", p.iterations, "maximum Lloyd iterations")
+      ->check(CLI::Range(0, 100000))->capture_default_str();
+  cmd->add_option("--alpha", p.alpha, "position weight of the combined metric (0 = pure L2,1)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--seed", p.seed, "seed of the deterministic seeding")->capture_default_str();
+  cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
+}
+
+void addDetectOptions(CLI::App* cmd, DetectOptions& d) {
+  cmd->add_option("--grid", d.gridSize, "grid size N of the N^3 symmetry transform")
+      ->check(CLI::Range(16, 512))->capture_default_str();
+  cmd->add_option("--max-planes", d.maxPlanes, "maximum number of principal planes")
+      ->check(CLI::Range(1, 64))->capture_default_str();
+}
+
+std::vector<SymmetryPlane> collectPlanes(const PlaneArgs& p) {
+  std::vector<SymmetryPlane> planes;
+  if (!p.planesFile.empty()) planes = readPlanesFile(p.planesFile);
+  for (const std::string& s : p.planeStrings) planes.push_back(parsePlaneArgument(s));
+  return planes;
+}
+
+int runWithPrinter(RunOptions& o, const CommonArgs& common, bool printReport) {
+  cli::ProgressPrinter printer(common.quiet);
+  ThreadLimit limit(common.threads);
+  const RunResult r = runPipeline(o, printer.callback(), [&](const std::string& line) {
+    if (!common.quiet || line.rfind("warning", 0) == 0) printer.message(line);
+  });
+  printer.finish();
+  if (printReport) std::cout << r.report.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"symremesh: symmetry-aware mesh simplification (symmetric Variational Shape Approximation)"};
+  app.set_version_flag("--version", kVersion);
+  app.require_subcommand(1);
+  CommonArgs common;
+  app.add_option("--threads", common.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  app.add_flag("--quiet,-q", common.quiet, "no progress or information lines on stderr");
+
+  // --- detect ---
+  RunOptions det;
+  det.remesh = false;
+  det.evaluate = false;
+  CLI::App* detect = app.add_subcommand("detect", "detect the principal symmetry planes and write them as JSON");
+  detect->add_option("input", det.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
+  detect->add_option("-o,--output", det.planesOut, "planes file to write (JSON)")->required();
+  addDetectOptions(detect, det.detect);
+  detect->add_option("--dump-transform", det.transformDump, "write the symmetry transform (binary, docs/detect.md)");
+  detect->add_option("--report", det.reportPath, "write a JSON report");
+  detect->add_flag("--force,-f", common.force, "overwrite existing output files");
+
+  // --- remesh ---
+  RunOptions rem;
+  rem.planeSource = PlaneSource::kNone;
+  PlaneArgs remPlanes;
+  CLI::App* remesh = app.add_subcommand("remesh", "simplify with the given planes (plain VSA without planes)");
+  remesh->add_option("input", rem.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
+  remesh->add_option("-o,--output", rem.output, "output mesh (.ply, .obj, .off)")->required();
+  addRemeshOptions(remesh, rem.remeshOptions, rem.proxyMap);
+  addPlaneOptions(remesh, remPlanes, false);
+  remesh->add_option("--report", rem.reportPath, "write the JSON report");
+  remesh->add_flag("--force,-f", common.force, "overwrite existing output files");
+
+  // --- run ---
+  RunOptions run;
+  PlaneArgs runPlanes;
+  CLI::App* runCmd = app.add_subcommand("run", "repair, detect symmetry and remesh in one command");
+  runCmd->add_option("input", run.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
+  runCmd->add_option("-o,--output", run.output, "output mesh (.ply, .obj, .off)")->required();
+  addRemeshOptions(runCmd, run.remeshOptions, run.proxyMap);
+  addDetectOptions(runCmd, run.detect);
+  addPlaneOptions(runCmd, runPlanes, true);
+  runCmd->add_option("--planes-out", run.planesOut, "write the planes used (JSON)");
+  runCmd->add_option("--report", run.reportPath, "write the JSON report");
+  runCmd->add_flag("--force,-f", common.force, "overwrite existing output files");
+
+  // --- evaluate ---
+  std::string evalOriginal, evalResult, evalOut;
+  PlaneArgs evalPlanes;
+  EvaluateOptions evalOptions;
+  CLI::App* evalCmd = app.add_subcommand("evaluate", "compare a result with its original (JSON on stdout)");
+  evalCmd->add_option("original", evalOriginal, "original mesh")->required();
+  evalCmd->add_option("result", evalResult, "simplified mesh")->required();
+  addPlaneOptions(evalCmd, evalPlanes, false);
+  evalCmd->add_option("--samples", evalOptions.samples, "area-uniform samples per surface")
+      ->check(CLI::Range(100, 100000000))->capture_default_str();
+  evalCmd->add_option("--seed", evalOptions.seed, "sampling seed")->capture_default_str();
+  evalCmd->add_option("-o,--output", evalOut, "also write the JSON to this file");
+  evalCmd->add_flag("--force,-f", common.force, "overwrite an existing output file");
+
+  // --- generate ---
+  std::string genModel, genOut;
+  DemoModelOptions genOptions;
+  bool noHoles = false, noGash = false;
+  CLI::App* gen = app.add_subcommand("generate", "write the embedded procedural demo model");
+  gen->add_option("model", genModel, "model name: mask")->required()->check(CLI::IsMember({"mask"}));
+  gen->add_option("-o,--output", genOut, "output mesh (.ply, .obj, .off)")->required();
+  gen->add_option("--faces", genOptions.faces, "approximate face count")->check(CLI::Range(1000, 2000000))->capture_default_str();
+  gen->add_option("--noise", genOptions.noise, "normal noise, fraction of the diagonal")->check(CLI::Range(0.0, 0.05))->capture_default_str();
+  gen->add_option("--seed", genOptions.seed, "random seed")->capture_default_str();
+  gen->add_flag("--no-holes", noHoles, "do not cut holes");
+  gen->add_flag("--no-gash", noGash, "no asymmetric chin gash");
+  gen->add_flag("--force,-f", common.force, "overwrite an existing output file");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::string msg = e.what();
+    std::cerr << "symremesh: " << msg << " (see --help)\n";
+    return static_cast<int>(ExitCode::kUsage);
+  }
+
+  try {
+    if (detect->parsed()) {
+      det.overwrite = common.force;
+      return runWithPrinter(det, common, false);
+    }
+    if (remesh->parsed()) {
+      rem.overwrite = common.force;
+      rem.givenPlanes = collectPlanes(remPlanes);
+      rem.planeSource = rem.givenPlanes.empty() ? PlaneSource::kNone : PlaneSource::kGiven;
+      return runWithPrinter(rem, common, false);
+    }
+    if (runCmd->parsed()) {
+      run.overwrite = common.force;
+      if (runPlanes.noSymmetry && (!runPlanes.planesFile.empty() || !runPlanes.planeStrings.empty())) {
+        throw UsageError("--no-symmetry contradicts --planes/--plane");
+      }
+      run.givenPlanes = collectPlanes(runPlanes);
+      run.planeSource = runPlanes.noSymmetry ? PlaneSource::kNone
+                        : run.givenPlanes.empty() ? PlaneSource::kDetect : PlaneSource::kGiven;
+      return runWithPrinter(run, common, false);
+    }
+    if (evalCmd->parsed()) {
+      ThreadLimit limit(common.threads);
+      if (!evalOut.empty()) checkOutputPath(evalOut, common.force);
+      const std::vector<SymmetryPlane> planes = collectPlanes(evalPlanes);
+      std::vector<Plane> plain;
+      for (const auto& p : planes) plain.push_back(p.plane);
+      const IndexedMesh a = readMeshFile(evalOriginal);
+      const IndexedMesh b = readMeshFile(evalResult);
+      const nlohmann::json j = toJson(evaluate(a, b, plain, evalOptions));
+      if (!evalOut.empty()) writeTextFileAtomically(evalOut, j.dump(2) + "\n");
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    if (gen->parsed()) {
+      checkOutputPath(genOut, common.force);
+      meshFormatFromPath(genOut);
+      genOptions.holes = !noHoles;
+      genOptions.gash = !noGash;
+      writeMeshFile(genOut, makeDemoMask(genOptions));
+      return 0;
+    }
+  } catch (const Error& e) {
+    std::cerr << "symremesh: " << e.what() << "\n";
+    return static_cast<int>(e.exitCode());
+  } catch (const std::bad_alloc&) {
+    std::cerr << "symremesh: out of memory\n";
+    return static_cast<int>(ExitCode::kProcessingFailed);
+  } catch (const std::exception& e) {
+    std::cerr << "symremesh: internal error: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::kProcessingFailed);
+  }
+  return static_cast<int>(ExitCode::kUsage);
+}

@@ -1,0 +1,34 @@
+// Progress on stderr: one line redrawn in place on a terminal; on a pipe or file, a plain line
+// when a stage starts and when it has run for a while (so logs stay short). Silent with --quiet.
+#pragma once
+
+#include "symremesh/core/progress.h"
+
+#include <chrono>
+#include <mutex>
+#include <string>
+
+namespace symremesh::cli {
+
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet);
+  ~ProgressPrinter();
+
+  ProgressCallback callback();
+  void message(const std::string& line);  // a full line (clears a pending redraw first)
+  void finish();                          // ends a redrawn line
+
+ private:
+  void update(std::string_view stage, double fraction);
+
+  bool quiet_;
+  bool terminal_;
+  bool pending_ = false;
+  std::string stage_;
+  std::chrono::steady_clock::time_point stageStart_;
+  std::chrono::steady_clock::time_point lastDraw_;
+  std::mutex mutex_;
+};
+
+}  // namespace symremesh::cli

@@ -1,0 +1,58 @@
+// The pipeline of `symremesh run`, `remesh` and `detect`: read → repair → planes (detected, given
+// or none) → remesh → write (atomically) → evaluate → report. The CLI fills RunOptions and prints;
+// this function does the work and reports through callbacks.
+#pragma once
+
+#include "symremesh/core/plane.h"
+#include "symremesh/core/progress.h"
+#include "symremesh/detect/detect.h"
+#include "symremesh/pipeline/evaluate.h"
+#include "symremesh/pipeline/repair.h"
+#include "symremesh/remesh/remesh.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace symremesh {
+
+enum class PlaneSource {
+  kDetect,  // detect the principal planes (the default of `run`)
+  kGiven,   // RunOptions::givenPlanes (from --planes FILE and/or --plane)
+  kNone,    // plain VSA (--no-symmetry; the default of `remesh` without planes)
+};
+
+struct RunOptions {
+  std::string input;            // mesh file
+  std::string output;           // simplified mesh; empty in detect-only mode
+  std::string planesOut;        // planes file to write ("" = none)
+  std::string reportPath;       // run report JSON ("" = none)
+  std::string proxyMap;         // proxy map PLY ("" = none)
+  std::string transformDump;    // symmetry transform dump ("" = none; detect only)
+  bool overwrite = false;       // replace existing output files (--force)
+  bool remesh = true;           // false: detect only
+  bool evaluate = true;         // evaluate the result against the input (in the report)
+  PlaneSource planeSource = PlaneSource::kDetect;
+  std::vector<SymmetryPlane> givenPlanes;
+  RepairOptions repair;
+  DetectOptions detect;
+  RemeshOptions remeshOptions;
+  EvaluateOptions evaluation;
+};
+
+struct RunResult {
+  nlohmann::json report;              // what --report writes (also returned for printing)
+  std::vector<SymmetryPlane> planes;  // the planes used (or detected)
+};
+
+// One-line messages for the user (repair summary, warnings), never ends with a newline.
+using LogCallback = std::function<void(const std::string& line)>;
+
+// Checks every output path first (OutputError before any work), then runs. Throws the typed
+// errors of core/errors.h; a run that throws has written nothing.
+RunResult runPipeline(const RunOptions& options, const ProgressCallback& progress = {},
+                      const LogCallback& log = {});
+
+}  // namespace symremesh
