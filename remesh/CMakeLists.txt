@@ -1,6 +1,10 @@
 # symremesh_remesh: symmetric VSA partition and symmetric meshing on a CGAL Surface_mesh.
 # The partition sources (split faces, metrics, proxy fit, mirror maps, Lloyd/teleport) ...
 set(SYMREMESH_PARTITION_SOURCES
+  src/split_faces.cpp
+  src/vsa_metric.cpp
+  src/proxy_fit.cpp
+  src/mirror_map.cpp
   src/vsa_partition.cpp
 )
 # ... and the meshing sources (anchors, chords, triangulation, flips, validity repair, one call).

@@ -1,2 +1,12 @@
 # remesh tests. Partition tests (vsa partition, split faces, metrics, mirror maps):
 # remesh_partition_tests. Meshing tests (anchors, triangulation, validity): remesh_meshing_tests.
+
+# Partition tests (owned by the partition work).
+symremesh_add_test(remesh_partition_tests
+  SOURCES
+    split_faces_test.cpp
+    vsa_metric_test.cpp
+    proxy_fit_test.cpp
+    mirror_map_test.cpp
+    vsa_partition_test.cpp
+  LIBS symremesh_remesh)

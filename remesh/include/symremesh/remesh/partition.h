@@ -33,6 +33,12 @@ struct Partition {
   std::vector<int> faceProxy;       // per face of split.mesh: proxy index
   std::vector<int> faceTransform;   // per face of split.mesh: transform index of its patch
   double energy = 0.0;              // total error of the partition
+  // Per face of split.mesh: the plane index of the face's strongest supported symmetry (the only
+  // reflection its patch may use besides the identity), or -1 where no plane supports it.
+  std::vector<int> faceSymmetry;
+  // mirrorFace[k][f]: the face of split.mesh nearest to the reflection of f's centroid in
+  // planes[k] (for every face, supported or not).
+  std::vector<std::vector<int>> mirrorFace;
 
   int numTransforms() const { return 1 + static_cast<int>(planes.size()); }
   // Maps a point / vector of transform t's patch into the proxy frame (an involution).

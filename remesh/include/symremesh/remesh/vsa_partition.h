@@ -1,6 +1,7 @@
 // Symmetric Variational Shape Approximation: Lloyd iterations with one global priority queue over
 // (error, face, proxy, transform), refits, teleportation. Paper §3.2, §3.6; REFERENCE.md §2.
-// With no planes it is plain VSA (Cohen-Steiner et al. 2004).
+// With no planes it is plain VSA (Cohen-Steiner et al. 2004). docs/remesh.md describes the
+// algorithm as implemented.
 #pragma once
 
 #include "symremesh/core/progress.h"
@@ -8,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace symremesh {
@@ -19,20 +21,66 @@ struct PartitionOptions {
   std::uint64_t seed = 0;    // seeding is deterministic for a given seed
   bool teleport = true;      // merge the cheapest adjacent pair and re-seed in the worst region
   double convergence = 1e-4; // stop when the relative energy drop of an iteration is below this
+  // Per-face support of planes that come without one (user-typed planes): a face is supported
+  // when the reflection of its centroid lies within supportDistance (fraction of the bounding-box
+  // diagonal) of the surface and the normals agree within supportAngle (degrees).
+  double supportDistance = 0.01;
+  double supportAngle = 30.0;
+  double minSupport = 0.5;   // a face uses its strongest plane only when its support is >= this
 
   void validate() const;     // throws UsageError
 };
 
 struct PartitionResult {
   Partition partition;
-  std::vector<double> energyPerIteration;
+  std::vector<double> energyPerIteration;  // after seeding, then after each Lloyd iteration
   std::vector<std::string> warnings;  // clamped proxy counts, components without a proxy, ...
   std::vector<StageTiming> timings;
+  int iterations = 0;                 // Lloyd iterations run
+  int teleports = 0;                  // teleportations applied (proxy merges and patch deletions)
+};
+
+// The stepwise form (CGAL's two-level API): construction splits the faces and computes the
+// mirror maps and supports; initialize() seeds; iterate() runs one Lloyd iteration; teleport()
+// moves one proxy or deletes one patch. For tests and benchmarks; partitionSurface() is the one
+// call.
+class VsaPartitioner {
+ public:
+  VsaPartitioner(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
+                 const PartitionOptions& options);
+  ~VsaPartitioner();
+  VsaPartitioner(const VsaPartitioner&) = delete;
+  VsaPartitioner& operator=(const VsaPartitioner&) = delete;
+
+  // Hierarchical seeding (one seed per connected component, then doubling the proxy count into
+  // the worst regions, two Lloyd iterations per level) followed by one flood and refit.
+  void initialize();
+  // One Lloyd iteration: flood from the seeds, refit, new seeds. The energy never increases: an
+  // iteration that would raise it is undone (and converged() becomes true). Returns the energy.
+  double iterate();
+  // Teleportation: deletes the single patch whose removal lowers the energy most, if any does;
+  // otherwise merges the adjacent proxy pair that costs least and re-seeds the freed proxy at the
+  // worst face of the worst region, if the merge costs less than half that region's error.
+  // Returns whether it changed the partition (call iterate() next).
+  bool teleport();
+  // Returns to the lowest-energy state seen.
+  void restoreBest();
+
+  bool converged() const;  // the last iteration's relative drop was below options.convergence
+  double energy() const;
+  int numProxies() const;
+  const Partition& partition() const;  // labels refer to partition().split.mesh
+  const std::vector<std::string>& warnings() const;
+  const std::vector<StageTiming>& timings() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // Splits faces at the planes, grows the symmetric partition and returns it. `planes` may be
 // empty (plain VSA). Per-face support, when present on the planes, selects each face's strongest
-// symmetry.
+// symmetry; planes without it get a support computed from the mirror maps.
 PartitionResult partitionSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
                                  const PartitionOptions& options,
                                  const ProgressCallback& progress = {});

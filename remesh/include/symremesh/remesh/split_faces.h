@@ -1,0 +1,29 @@
+// Splitting the faces that a symmetry plane crosses, at the plane, before the partition: every
+// new vertex lies on the plane, so patches and triangulations can follow it (paper §3.5, Fig. 6).
+#pragma once
+
+#include "symremesh/core/plane.h"
+#include "symremesh/remesh/partition.h"
+
+#include <vector>
+
+namespace symremesh {
+
+struct SplitOptions {
+  // Vertices closer than this to a plane count as lying on it and are never split off
+  // (fraction of the bounding-box diagonal).
+  double planeTolerance = 1e-9;
+
+  void validate() const;  // throws UsageError
+};
+
+// Splits, plane after plane, every triangle with vertices strictly on both sides of the plane:
+// a triangle with one vertex on the plane becomes two, any other crossed triangle three (the
+// quadrilateral side split along its shorter diagonal). New vertices are the edge/plane
+// intersections projected onto the plane; an edge shared by two faces gets one new vertex.
+// Faces that no plane crosses keep their vertices. The result keeps the map back to the input
+// faces (in the order of `mesh.faces()`) and marks the vertices created on each plane.
+SplitMesh splitFacesAtPlanes(const SurfaceMesh& mesh, const std::vector<Plane>& planes,
+                             const SplitOptions& options = {});
+
+}  // namespace symremesh

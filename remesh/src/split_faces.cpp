@@ -1,0 +1,147 @@
+// Splitting faces at symmetry planes (paper §3.5): "we preprocess the model by splitting each
+// triangle that crosses a reflection plane, creating new vertices where the original triangle's
+// edges intersect the reflection plane and replacing the original with three new triangles".
+// Vertices within a tolerance of the plane count as on it, so a triangle touching the plane at a
+// vertex is split into two, and a triangle only touching it is left alone.
+#include "symremesh/remesh/split_faces.h"
+
+#include "symremesh/core/errors.h"
+
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace symremesh {
+
+void SplitOptions::validate() const {
+  if (!(planeTolerance >= 0.0 && planeTolerance < 0.1))
+    throw UsageError("split plane tolerance must be in [0, 0.1) of the diagonal");
+}
+
+namespace {
+
+// One plane's split of an indexed mesh, carrying the per-face and per-vertex maps along.
+class PlaneSplitter {
+ public:
+  PlaneSplitter(IndexedMesh& mesh, std::vector<int>& originalFace, std::vector<int>& vertexOnPlane,
+                const Plane& plane, int planeIndex, double tolerance)
+      : mesh_(mesh), originalFace_(originalFace), vertexOnPlane_(vertexOnPlane), plane_(plane),
+        planeIndex_(planeIndex) {
+    side_.resize(mesh_.positions.size());
+    distance_.resize(mesh_.positions.size());
+    for (std::size_t v = 0; v < mesh_.positions.size(); ++v) {
+      distance_[v] = plane_.signedDistance(mesh_.positions[v]);
+      side_[v] = std::abs(distance_[v]) <= tolerance ? 0 : (distance_[v] > 0.0 ? 1 : -1);
+    }
+  }
+
+  void run() {
+    std::vector<std::array<int, 3>> triangles;
+    std::vector<int> original;
+    triangles.reserve(mesh_.triangles.size());
+    original.reserve(mesh_.triangles.size());
+    auto emit = [&](int a, int b, int c, int from) {
+      triangles.push_back({a, b, c});
+      original.push_back(from);
+    };
+    for (std::size_t f = 0; f < mesh_.triangles.size(); ++f) {
+      const auto& t = mesh_.triangles[f];
+      const int from = originalFace_[f];
+      // Phase 1: classify; faces without vertices strictly on both sides stay as they are.
+      bool positive = false, negative = false;
+      for (int v : t) {
+        positive |= side_[v] > 0;
+        negative |= side_[v] < 0;
+      }
+      if (!(positive && negative)) {
+        emit(t[0], t[1], t[2], from);
+        continue;
+      }
+      // Phase 2: one vertex on the plane: rotate it to the front, split the opposite edge.
+      int zero = -1;
+      for (int k = 0; k < 3; ++k)
+        if (side_[t[k]] == 0) zero = k;
+      if (zero >= 0) {
+        const int a = t[zero], b = t[(zero + 1) % 3], c = t[(zero + 2) % 3];
+        const int w = cut(b, c);
+        emit(a, b, w, from);
+        emit(a, w, c, from);
+        continue;
+      }
+      // Phase 3: one vertex alone on its side: a triangle at it and a quadrilateral split along
+      // its shorter diagonal.
+      int lone = 0;
+      for (int k = 0; k < 3; ++k)
+        if (side_[t[k]] != side_[t[(k + 1) % 3]] && side_[t[k]] != side_[t[(k + 2) % 3]]) lone = k;
+      const int a = t[lone], b = t[(lone + 1) % 3], c = t[(lone + 2) % 3];
+      const int u = cut(a, b), w = cut(c, a);
+      emit(a, u, w, from);
+      const auto& p = mesh_.positions;
+      if ((p[u] - p[c]).squaredNorm() <= (p[b] - p[w]).squaredNorm()) {
+        emit(u, b, c, from);
+        emit(u, c, w, from);
+      } else {
+        emit(u, b, w, from);
+        emit(b, c, w, from);
+      }
+    }
+    mesh_.triangles = std::move(triangles);
+    originalFace_ = std::move(original);
+  }
+
+ private:
+  // The vertex where edge (a, b) meets the plane, created once per edge.
+  int cut(int a, int b) {
+    const int lo = std::min(a, b), hi = std::max(a, b);
+    const std::uint64_t key = (static_cast<std::uint64_t>(lo) << 32) | static_cast<std::uint32_t>(hi);
+    const auto found = cuts_.find(key);
+    if (found != cuts_.end()) return found->second;
+    const double t = distance_[lo] / (distance_[lo] - distance_[hi]);
+    const Vec3 p0 = mesh_.positions[lo], p1 = mesh_.positions[hi];
+    Vec3 x = p0 + t * (p1 - p0);
+    x -= plane_.signedDistance(x) * plane_.normal();
+    const int index = static_cast<int>(mesh_.positions.size());
+    mesh_.positions.push_back(x);
+    vertexOnPlane_.push_back(planeIndex_);
+    cuts_.emplace(key, index);
+    return index;
+  }
+
+  IndexedMesh& mesh_;
+  std::vector<int>& originalFace_;
+  std::vector<int>& vertexOnPlane_;
+  Plane plane_;
+  int planeIndex_;
+  std::vector<int> side_;
+  std::vector<double> distance_;
+  std::unordered_map<std::uint64_t, int> cuts_;
+};
+
+}  // namespace
+
+SplitMesh splitFacesAtPlanes(const SurfaceMesh& mesh, const std::vector<Plane>& planes,
+                             const SplitOptions& options) {
+  options.validate();
+  // Phase 1: the input as an indexed mesh, faces in iterator order.
+  IndexedMesh indexed = toIndexedMesh(mesh);
+  std::vector<int> originalFace(indexed.triangles.size());
+  for (std::size_t f = 0; f < originalFace.size(); ++f) originalFace[f] = static_cast<int>(f);
+  std::vector<int> vertexOnPlane(indexed.positions.size(), -1);
+  const double tolerance = options.planeTolerance * boundingBox(indexed.positions).diagonal();
+
+  // Phase 2: one plane after the other (a later plane may split faces an earlier one created).
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    PlaneSplitter(indexed, originalFace, vertexOnPlane, planes[k], static_cast<int>(k), tolerance)
+        .run();
+  }
+
+  // Phase 3: back to a half-edge mesh whose indices are those of the indexed mesh (rebuilt even
+  // without planes, so that face f of the result is always the f-th face, without garbage).
+  SplitMesh out;
+  out.mesh = toSurfaceMesh(indexed);
+  out.originalFace = std::move(originalFace);
+  out.vertexOnPlane = std::move(vertexOnPlane);
+  return out;
+}
+
+}  // namespace symremesh

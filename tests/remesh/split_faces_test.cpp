@@ -1,0 +1,150 @@
+// Splitting faces at symmetry planes (paper §3.5): invariants of the split mesh.
+#include "symremesh/remesh/split_faces.h"
+
+#include "partition_checks.h"
+#include "shapes.h"
+#include "symremesh/core/errors.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace symremesh {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The plane x = 0 turned about z by half a torus ring step: it runs between vertex rings and so
+// crosses faces (the torus is still mirror-symmetric about it).
+Plane halfStepPlane(int ring) {
+  const double delta = kPi / ring;
+  return Plane(Vec3(std::cos(delta), std::sin(delta), 0.0), 0.0);
+}
+
+std::vector<Vec3> corners(const SurfaceMesh& m, SurfaceMesh::Face_index f) {
+  std::vector<Vec3> out;
+  for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) out.push_back(toVec3(m.point(v)));
+  return out;
+}
+
+double faceArea(const std::vector<Vec3>& c) { return 0.5 * (c[1] - c[0]).cross(c[2] - c[0]).norm(); }
+
+// Checks that no face of `split` has vertices strictly on both sides of any plane.
+void expectOneSided(const SplitMesh& split, const std::vector<Plane>& planes, double tolerance) {
+  for (auto f : split.mesh.faces()) {
+    for (const Plane& plane : planes) {
+      bool positive = false, negative = false;
+      for (const Vec3& p : corners(split.mesh, f)) {
+        positive |= plane.signedDistance(p) > tolerance;
+        negative |= plane.signedDistance(p) < -tolerance;
+      }
+      EXPECT_FALSE(positive && negative) << "face " << f.idx() << " still crosses a plane";
+    }
+  }
+}
+
+TEST(SplitFaces, TorusPlaneBetweenRingsSplitsCrossedFacesOnly) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::torus(48, 24));
+  const Plane plane = halfStepPlane(48);
+  const SplitMesh split = splitFacesAtPlanes(mesh, {plane});
+
+  // The mesh stays a valid closed 2-manifold with more faces, and every face is one-sided.
+  EXPECT_TRUE(split.mesh.is_valid(false));
+  EXPECT_TRUE(CGAL::is_closed(split.mesh));
+  EXPECT_GT(split.mesh.number_of_faces(), mesh.number_of_faces());
+  expectOneSided(split, {plane}, 1e-12);
+
+  // Two rings of quads cross the plane (at both sides of the torus): 2 · 2 · 24 triangles, each
+  // split into three.
+  EXPECT_EQ(split.mesh.number_of_faces(), mesh.number_of_faces() + 2 * 2 * 2 * 24);
+
+  // New vertices lie on the plane; old ones are marked -1.
+  ASSERT_EQ(split.vertexOnPlane.size(), split.mesh.number_of_vertices());
+  int created = 0;
+  for (auto v : split.mesh.vertices()) {
+    if (split.vertexOnPlane[v.idx()] < 0) continue;
+    ++created;
+    EXPECT_EQ(split.vertexOnPlane[v.idx()], 0);
+    EXPECT_LT(std::abs(plane.signedDistance(toVec3(split.mesh.point(v)))), 1e-14);
+  }
+  EXPECT_EQ(created, static_cast<int>(split.mesh.number_of_vertices() - mesh.number_of_vertices()));
+  EXPECT_GT(created, 0);
+
+  // The pieces of every input face add up to its area.
+  std::vector<double> original, pieces(mesh.number_of_faces(), 0.0);
+  for (auto f : mesh.faces()) original.push_back(faceArea(corners(mesh, f)));
+  ASSERT_EQ(split.originalFace.size(), split.mesh.number_of_faces());
+  for (auto f : split.mesh.faces()) {
+    const int from = split.originalFace[f.idx()];
+    ASSERT_GE(from, 0);
+    ASSERT_LT(from, static_cast<int>(mesh.number_of_faces()));
+    pieces[from] += faceArea(corners(split.mesh, f));
+  }
+  for (std::size_t f = 0; f < original.size(); ++f) EXPECT_NEAR(pieces[f], original[f], 1e-12);
+}
+
+TEST(SplitFaces, WithoutPlanesTheMeshIsUnchanged) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::symmetricBlob(2));
+  const SplitMesh split = splitFacesAtPlanes(mesh, {});
+  EXPECT_EQ(split.mesh.number_of_faces(), mesh.number_of_faces());
+  EXPECT_EQ(split.mesh.number_of_vertices(), mesh.number_of_vertices());
+  for (std::size_t f = 0; f < split.originalFace.size(); ++f)
+    EXPECT_EQ(split.originalFace[f], static_cast<int>(f));
+  for (int v : split.vertexOnPlane) EXPECT_EQ(v, -1);
+}
+
+TEST(SplitFaces, PlaneAlongEdgesSplitsNothing) {
+  // x = 0.5 runs along grid lines of an 8 x 8 grid: no face crosses it.
+  const SurfaceMesh mesh = toSurfaceMesh(test::gridPatch(8));
+  const SplitMesh split = splitFacesAtPlanes(mesh, {Plane(Vec3::UnitX(), 0.5)});
+  EXPECT_EQ(split.mesh.number_of_faces(), mesh.number_of_faces());
+}
+
+TEST(SplitFaces, PlaneThroughVerticesSplitsTouchingFacesInTwo) {
+  // A plane through two opposite icosahedron vertices (0, ±1, ±φ), not along any edge: the faces
+  // around those vertices that it crosses have a vertex on it and split into two.
+  const SurfaceMesh mesh = toSurfaceMesh(test::icosphere(0));
+  const Vec3 axis = Vec3(0.0, 1.0, 1.618033988749895).normalized();
+  const Plane plane(axis.cross(Vec3(1.0, 0.3, 0.0)), 0.0);
+  const SplitMesh split = splitFacesAtPlanes(mesh, {plane});
+  EXPECT_TRUE(split.mesh.is_valid(false));
+  EXPECT_TRUE(CGAL::is_closed(split.mesh));
+  expectOneSided(split, {plane}, 1e-12);
+  std::vector<int> pieces(mesh.number_of_faces(), 0);
+  for (int from : split.originalFace) ++pieces[from];
+  int halves = 0, thirds = 0;
+  for (int k : pieces) {
+    EXPECT_TRUE(k == 1 || k == 2 || k == 3);
+    halves += k == 2;
+    thirds += k == 3;
+  }
+  EXPECT_EQ(halves, 4);  // the line through a vertex crosses two faces of its fan
+  EXPECT_GT(thirds, 0);
+}
+
+TEST(SplitFaces, TwoPlanesUnderARigidMotion) {
+  const test::RigidMotion motion = test::randomRigidMotion(7, 1.0, 2.5);
+  const SurfaceMesh mesh = toSurfaceMesh(test::transformed(test::torus(24, 12), motion));
+  const std::vector<Plane> planes{motion.apply(halfStepPlane(24)),
+                                  motion.apply(Plane(Vec3(0.2, 0.1, 1.0), 0.05))};
+  const SplitMesh split = splitFacesAtPlanes(mesh, planes);
+  EXPECT_TRUE(split.mesh.is_valid(false));
+  EXPECT_TRUE(CGAL::is_closed(split.mesh));
+  expectOneSided(split, planes, 1e-9 * 2.6 * 5);
+  EXPECT_NEAR(test::meshArea(split.mesh), test::meshArea(mesh), 1e-9 * test::meshArea(mesh));
+  for (auto v : split.mesh.vertices()) {
+    const int k = split.vertexOnPlane[v.idx()];
+    if (k >= 0) {
+      EXPECT_LT(std::abs(planes[k].signedDistance(toVec3(split.mesh.point(v)))), 1e-12);
+    }
+  }
+}
+
+TEST(SplitFaces, RejectsBadTolerance) {
+  SplitOptions options;
+  options.planeTolerance = -1.0;
+  EXPECT_THROW(options.validate(), UsageError);
+}
+
+}  // namespace
+}  // namespace symremesh

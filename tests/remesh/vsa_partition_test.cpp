@@ -1,0 +1,237 @@
+// The symmetric VSA partition: plain VSA invariants (every face labelled, connected patches,
+// energy never rising over Lloyd iterations), honoured proxy counts, mirror-image patches on
+// exactly symmetric inputs (also under a rigid motion and with a plane that crosses faces), no
+// pairing where a plane is no symmetry, identical results for any thread count.
+#include "symremesh/remesh/vsa_partition.h"
+
+#include "partition_checks.h"
+#include "shapes.h"
+#include "symremesh/core/errors.h"
+#include "symremesh/core/parallel.h"
+#include "symremesh/remesh/mirror_map.h"
+#include "symremesh/remesh/vsa_metric.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace symremesh {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+SymmetryPlane userPlane(const Plane& plane) {
+  SymmetryPlane s;
+  s.plane = plane;
+  return s;
+}
+
+PartitionOptions withProxies(int k) {
+  PartitionOptions o;
+  o.proxies = k;
+  return o;
+}
+
+// Every face labelled with a valid proxy and transform, every patch connected, proxy normals
+// unit, the energy the sum of the proxies' errors and of the face errors.
+void expectValidPartition(const Partition& p, double alpha) {
+  const int numProxies = static_cast<int>(p.proxies.size());
+  ASSERT_EQ(p.faceProxy.size(), p.split.mesh.number_of_faces());
+  for (std::size_t f = 0; f < p.faceProxy.size(); ++f) {
+    ASSERT_GE(p.faceProxy[f], 0);
+    ASSERT_LT(p.faceProxy[f], numProxies);
+    ASSERT_GE(p.faceTransform[f], 0);
+    ASSERT_LT(p.faceTransform[f], p.numTransforms());
+  }
+  for (const auto& [patch, components] : test::patchComponents(p))
+    EXPECT_EQ(components, 1) << "patch (" << patch.first << ", " << patch.second << ")";
+  std::vector<int> faces(numProxies, 0);
+  for (int proxy : p.faceProxy) ++faces[proxy];
+  for (int k = 0; k < numProxies; ++k) {
+    EXPECT_GT(faces[k], 0) << "proxy " << k << " is empty";
+    EXPECT_NEAR(p.proxies[k].normal.norm(), 1.0, 1e-9);
+  }
+  const FaceGeometry g = computeFaceGeometry(p.split.mesh);
+  const VsaMetric metric(g, p.planes, alpha);
+  double sum = 0.0, proxies = 0.0;
+  for (std::size_t f = 0; f < p.faceProxy.size(); ++f)
+    sum += metric.error(static_cast<int>(f), p.faceTransform[f], p.proxies[p.faceProxy[f]]);
+  for (const Proxy& proxy : p.proxies) proxies += proxy.error;
+  EXPECT_NEAR(p.energy, sum, 1e-9 * sum);
+  EXPECT_NEAR(p.energy, proxies, 1e-9 * sum);
+}
+
+TEST(VsaPartition, PlainVsaLabelsEveryFaceWithConnectedRegions) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::symmetricBlob(3));
+  const PartitionResult r = partitionSurface(mesh, {}, withProxies(24));
+  EXPECT_EQ(r.partition.proxies.size(), 24u);
+  EXPECT_TRUE(r.warnings.empty());
+  for (int t : r.partition.faceTransform) EXPECT_EQ(t, 0);
+  expectValidPartition(r.partition, 0.002);
+  ASSERT_GE(r.energyPerIteration.size(), 2u);
+  EXPECT_LE(r.partition.energy, r.energyPerIteration.front());
+}
+
+TEST(VsaPartition, EnergyNeverIncreasesAcrossLloydIterations) {
+  const SurfaceMesh blob = toSurfaceMesh(test::withNormalNoise(test::symmetricBlob(3), 0.003, 2));
+  for (const bool symmetric : {false, true}) {
+    for (const double alpha : {0.0, 0.002, 0.4}) {
+      PartitionOptions o = withProxies(20);
+      o.alpha = alpha;
+      std::vector<SymmetryPlane> planes;
+      if (symmetric) planes.push_back(userPlane(Plane(Vec3::UnitX(), 0.0)));
+      VsaPartitioner vsa(blob, planes, o);
+      vsa.initialize();
+      double previous = vsa.energy();
+      for (int i = 0; i < 12; ++i) {
+        const double e = vsa.iterate();
+        EXPECT_LE(e, previous) << "iteration " << i << " alpha " << alpha;
+        EXPECT_EQ(e, vsa.energy());
+        previous = e;
+      }
+      expectValidPartition(vsa.partition(), alpha);
+    }
+  }
+}
+
+TEST(VsaPartition, TeleportationKeepsAValidPartition) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::withNormalNoise(test::symmetricBlob(3), 0.003, 4));
+  VsaPartitioner vsa(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, withProxies(16));
+  vsa.initialize();
+  int teleported = 0;
+  for (int i = 0; i < 10; ++i) {
+    vsa.iterate();
+    if (vsa.teleport()) {
+      ++teleported;
+      vsa.iterate();
+      EXPECT_EQ(vsa.numProxies(), 16);
+      expectValidPartition(vsa.partition(), 0.002);
+    }
+  }
+  vsa.restoreBest();
+  expectValidPartition(vsa.partition(), 0.002);
+  SUCCEED() << teleported << " teleports";
+}
+
+TEST(VsaPartition, MoreProxiesThanFacesAreClampedWithAWarning) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::icosphere(0));
+  const PartitionResult r = partitionSurface(mesh, {}, withProxies(50));
+  EXPECT_EQ(r.partition.proxies.size(), 20u);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  expectValidPartition(r.partition, 0.002);
+}
+
+TEST(VsaPartition, EveryComponentGetsAProxy) {
+  test::RigidMotion shift;
+  shift.translation = Vec3(5.0, 0.0, 0.0);
+  const IndexedMesh two = test::combined(test::icosphere(2), test::transformed(test::icosphere(2), shift));
+  const PartitionResult one = partitionSurface(toSurfaceMesh(two), {}, withProxies(1));
+  EXPECT_EQ(one.partition.proxies.size(), 2u);
+  EXPECT_EQ(one.warnings.size(), 1u);
+  expectValidPartition(one.partition, 0.002);
+  const PartitionResult many = partitionSurface(toSurfaceMesh(two), {}, withProxies(12));
+  EXPECT_EQ(many.partition.proxies.size(), 12u);
+  EXPECT_TRUE(many.warnings.empty());
+  expectValidPartition(many.partition, 0.002);
+}
+
+TEST(VsaPartition, SymmetricBlobGetsMirrorImagePatches) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::symmetricBlob(4));
+  const PartitionResult r = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, withProxies(30));
+  expectValidPartition(r.partition, 0.002);
+  const MirrorConsistency c = mirrorConsistency(r.partition);
+  EXPECT_GE(c.mirroredProxyArea, 0.95) << c.mirroredFaceArea;
+  EXPECT_GT(c.proxiesWithSeveralPatches, 10);
+}
+
+TEST(VsaPartition, SymmetricBlobUnderARigidMotion) {
+  const test::RigidMotion motion = test::randomRigidMotion(21, 3.0, 1.7);
+  const SurfaceMesh mesh = toSurfaceMesh(test::transformed(test::symmetricBlob(4), motion));
+  const PartitionResult r = partitionSurface(
+      mesh, {userPlane(motion.apply(Plane(Vec3::UnitX(), 0.0)))}, withProxies(30));
+  expectValidPartition(r.partition, 0.002);
+  const MirrorConsistency c = mirrorConsistency(r.partition);
+  EXPECT_GE(c.mirroredProxyArea, 0.95) << c.mirroredFaceArea;
+}
+
+TEST(VsaPartition, TorusWithAPlaneThroughFaces) {
+  // The plane x = 0 turned by half a ring step runs through faces, which must be split.
+  const SurfaceMesh mesh = toSurfaceMesh(test::torus(48, 24));
+  const double delta = kPi / 48;
+  const Plane plane(Vec3(std::cos(delta), std::sin(delta), 0.0), 0.0);
+  const PartitionResult r = partitionSurface(mesh, {userPlane(plane)}, withProxies(30));
+  EXPECT_GT(r.partition.split.mesh.number_of_faces(), mesh.number_of_faces());
+  expectValidPartition(r.partition, 0.002);
+  // The torus' quads are split along one diagonal, which the reflection maps to the other one:
+  // the tessellation itself is not mirror-symmetric, so patches are mirror images only up to
+  // the triangles along their borders (a 5 % tolerance per proxy).
+  const MirrorConsistency c = mirrorConsistency(r.partition, 0.05);
+  EXPECT_GE(c.mirroredProxyArea, 0.95) << c.mirroredFaceArea;
+  EXPECT_GE(c.mirroredFaceArea, 0.95);
+}
+
+TEST(VsaPartition, NoPairingWhereThePlaneIsNoSymmetry) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::symmetricBlob(3));
+  const PartitionResult r = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitZ(), 0.1))}, withProxies(24));
+  expectValidPartition(r.partition, 0.002);
+  EXPECT_LT(mirrorConsistency(r.partition).mirroredFaceArea, 0.3);
+}
+
+TEST(VsaPartition, GivenFaceSupportDecidesWhereMirrorsPair) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::symmetricBlob(3));
+  SymmetryPlane none = userPlane(Plane(Vec3::UnitX(), 0.0));
+  none.faceSupport.assign(mesh.number_of_faces(), 0.0f);
+  const PartitionResult r = partitionSurface(mesh, {none}, withProxies(24));
+  expectValidPartition(r.partition, 0.002);
+  for (int t : r.partition.faceTransform) EXPECT_EQ(t, 0);
+  EXPECT_EQ(mirrorConsistency(r.partition).mirroredFaceArea, 0.0);
+
+  SymmetryPlane wrongSize = none;
+  wrongSize.faceSupport.resize(7);
+  const PartitionResult w = partitionSurface(mesh, {wrongSize}, withProxies(24));
+  EXPECT_EQ(w.warnings.size(), 1u);
+  EXPECT_GT(mirrorConsistency(w.partition).mirroredFaceArea, 0.9);
+}
+
+TEST(VsaPartition, IdenticalForAnyThreadCount) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::withNormalNoise(test::symmetricBlob(4), 0.002, 9));
+  const std::vector<SymmetryPlane> planes{userPlane(Plane(Vec3::UnitX(), 0.0))};
+  PartitionResult serial;
+  {
+    ThreadLimit one(1);
+    serial = partitionSurface(mesh, planes, withProxies(40));
+  }
+  const PartitionResult parallel = partitionSurface(mesh, planes, withProxies(40));
+  EXPECT_EQ(serial.partition.faceProxy, parallel.partition.faceProxy);
+  EXPECT_EQ(serial.partition.faceTransform, parallel.partition.faceTransform);
+  EXPECT_EQ(serial.energyPerIteration, parallel.energyPerIteration);
+}
+
+TEST(VsaPartition, SeedsChangeTheResultButNotItsValidity) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::withNormalNoise(test::symmetricBlob(3), 0.003, 4));
+  PartitionOptions a = withProxies(20), b = a;
+  b.seed = 12345;
+  const PartitionResult ra = partitionSurface(mesh, {}, a), ra2 = partitionSurface(mesh, {}, a);
+  const PartitionResult rb = partitionSurface(mesh, {}, b);
+  EXPECT_EQ(ra.partition.faceProxy, ra2.partition.faceProxy);
+  EXPECT_NE(ra.partition.faceProxy, rb.partition.faceProxy);
+  expectValidPartition(rb.partition, 0.002);
+}
+
+TEST(VsaPartition, RejectsBadOptions) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::icosphere(1));
+  PartitionOptions o;
+  o.proxies = 0;
+  EXPECT_THROW(partitionSurface(mesh, {}, o), UsageError);
+  o = {};
+  o.alpha = 1.5;
+  EXPECT_THROW(o.validate(), UsageError);
+  o = {};
+  o.supportDistance = -1.0;
+  EXPECT_THROW(o.validate(), UsageError);
+  VsaPartitioner vsa(mesh, {}, PartitionOptions{});
+  EXPECT_THROW(vsa.iterate(), UsageError);
+}
+
+}  // namespace
+}  // namespace symremesh
