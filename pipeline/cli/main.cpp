@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   CLI::App app{"symremesh: symmetry-aware mesh simplification (symmetric Variational Shape Approximation)"};
   app.set_version_flag("--version", kVersion);
   app.require_subcommand(1);
+  app.fallthrough();  // --threads and --quiet may follow the subcommand
   CommonArgs common;
   app.add_option("--threads", common.threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
   app.add_flag("--quiet,-q", common.quiet, "no progress or information lines on stderr");

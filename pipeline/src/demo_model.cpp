@@ -42,8 +42,11 @@ double features(double lam, double beta, bool gash) {
   return h;
 }
 
+// An ellipsoidal shell whose lower half narrows into a jaw, so the head has no up-down symmetry.
 Vec3 shell(double lam, double beta) {
-  return Vec3(0.75 * std::sin(lam) * std::cos(beta), 1.0 * std::sin(beta), 0.8 * std::cos(lam) * std::cos(beta));
+  const double jaw = beta < 0.0 ? 1.0 - 0.28 * std::sin(-beta) * std::sin(-beta) : 1.0;
+  return Vec3(0.75 * jaw * std::sin(lam) * std::cos(beta), 1.0 * std::sin(beta),
+              0.8 * (0.85 + 0.15 * jaw) * std::cos(lam) * std::cos(beta));
 }
 
 }  // namespace

@@ -1,0 +1,151 @@
+// The `symremesh` executable as a user meets it: exit codes, one-line messages, nothing written on
+// failure, existing files never clobbered, and a real end-to-end run with its report.
+#include "test_paths.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = symremesh::test::makeTempDir("cli"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name), std::ios::binary) << text;
+  }
+  Outcome run(const std::string& args) const {
+    const std::string out = path("stdout.txt"), err = path("stderr.txt");
+    const std::string cmd = std::string(SYMREMESH_CLI) + " " + args + " > " + out + " 2> " + err + " < /dev/null";
+    const int status = std::system(cmd.c_str());
+    Outcome o;
+    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    o.out = slurp(out);
+    o.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return o;
+  }
+  // A failing command: the given exit code, a message naming `mention`, and no output file.
+  void expectFailure(const std::string& args, int code, const std::string& mention,
+                     const std::string& output = "") const {
+    const Outcome o = run(args);
+    EXPECT_EQ(o.code, code) << args << "\n" << o.err;
+    EXPECT_NE(o.err.find("symremesh: "), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find(mention), std::string::npos) << args << "\n" << o.err;
+    if (!output.empty()) {
+      EXPECT_FALSE(fs::exists(output)) << output;
+    }
+  }
+  std::string dir_;
+};
+
+}  // namespace
+
+TEST_F(Cli, HelpVersionAndUsageErrors) {
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_EQ(run("run --help").code, 0);
+  const Outcome v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("symremesh"), std::string::npos);
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --bogus").code, 2);
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --proxies 0").code, 2);
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --proxies many").code, 2);
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --alpha 2").code, 2);
+  EXPECT_EQ(run("detect " + path("m.obj") + " -o " + path("p.json") + " --grid 4").code, 2);
+  EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.ply") + " --plane 1,0,0").code, 2);
+  EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.stl")).code, 2);
+  EXPECT_FALSE(fs::exists(path("o.ply")));
+}
+
+TEST_F(Cli, BadInputsExitWith3AndWriteNothing) {
+  const std::string out = path("out.ply");
+  expectFailure("remesh " + path("missing.obj") + " -o " + out, 3, "missing.obj", out);
+  fs::create_directories(path("dir.obj"));
+  expectFailure("remesh " + path("dir.obj") + " -o " + out, 3, "directory", out);
+  write("empty.off", "");
+  expectFailure("remesh " + path("empty.off") + " -o " + out, 3, "empty", out);
+  std::string garbage;
+  for (int i = 0; i < 4096; ++i) garbage.push_back(static_cast<char>((i * 131 + 7) % 256));
+  write("garbage.ply", garbage);
+  expectFailure("remesh " + path("garbage.ply") + " -o " + out, 3, "garbage.ply", out);
+  write("nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
+  expectFailure("remesh " + path("nan.obj") + " -o " + out, 3, "NaN", out);
+  write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  expectFailure("remesh " + path("range.obj") + " -o " + out, 3, "out of range", out);
+  write("cloud.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+  expectFailure("remesh " + path("cloud.off") + " -o " + out, 3, "no faces", out);
+  write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  expectFailure("remesh " + path("flat.obj") + " -o " + out, 3, "degenerate", out);
+  write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  write("bad.json", "{\"planes\": [{\"normal\": [0, 0, 0], \"offset\": 1}]}");
+  expectFailure("remesh " + path("tri.obj") + " -o " + out + " --planes " + path("bad.json"), 3,
+                "bad.json", out);
+}
+
+TEST_F(Cli, OutputProblemsExitWith4BeforeAnyWork) {
+  write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expectFailure("remesh " + path("tri.obj") + " -o " + path("nofolder/out.ply"), 4, "does not exist");
+  write("existing.ply", "keep me");
+  expectFailure("remesh " + path("tri.obj") + " -o " + path("existing.ply"), 4, "exists");
+  EXPECT_EQ(slurp(path("existing.ply")), "keep me");
+  expectFailure("remesh " + path("tri.obj") + " -o " + path("tri.obj") + " --force", 4, "input");
+  EXPECT_EQ(slurp(path("tri.obj")), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+}
+
+TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
+  ASSERT_EQ(run("generate mask --faces 6000 -o " + path("mask.ply")).code, 0);
+  const std::string args = "run " + path("mask.ply") + " -o " + path("result.obj") +
+                           " --proxies 20 --iterations 10 --grid 32 --planes-out " + path("planes.json") +
+                           " --report " + path("report.json") + " --proxy-map " + path("proxies.ply");
+  const Outcome o = run(args);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("repair:"), std::string::npos) << o.err;  // the one repair line
+  for (const char* f : {"result.obj", "planes.json", "report.json", "proxies.ply"}) EXPECT_TRUE(fs::exists(path(f))) << f;
+  const auto report = nlohmann::json::parse(slurp(path("report.json")));
+  for (const char* key : {"repair", "planes", "remesh", "meshing", "evaluate", "timings", "output"})
+    EXPECT_TRUE(report.contains(key)) << key;
+  EXPECT_EQ(report["remesh"]["proxies"].get<int>(), 20);
+  const auto planes = nlohmann::json::parse(slurp(path("planes.json")));
+  ASSERT_GE(planes["planes"].size(), 1u);
+  // The mask's left-right plane is x = 0.
+  EXPECT_GT(std::abs(planes["planes"][0]["normal"][0].get<double>()), 0.99);
+  // Same outputs again without --force: refused, nothing changed.
+  const std::string before = slurp(path("result.obj"));
+  EXPECT_EQ(run(args).code, 4);
+  EXPECT_EQ(slurp(path("result.obj")), before);
+  // --quiet: no progress or info lines.
+  const Outcome q = run("--quiet " + args + " --force");
+  EXPECT_EQ(q.code, 0) << q.err;
+  EXPECT_EQ(q.err, "");
+  // evaluate prints JSON; a mesh against itself is 0.
+  const Outcome e = run("evaluate " + path("mask.ply") + " " + path("mask.ply") + " --plane 1,0,0,0 --samples 2000");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto j = nlohmann::json::parse(e.out);
+  EXPECT_LT(j["rmsd"].get<double>(), 1e-12);
+  EXPECT_EQ(j["symmetry_error"].size(), 1u);
+}
