@@ -10,6 +10,7 @@ add_library(symremesh_pipeline
   src/report.cpp
   src/demo_model.cpp
   src/run.cpp
+  src/batch.cpp
 )
 add_library(symremesh::pipeline ALIAS symremesh_pipeline)
 target_include_directories(symremesh_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

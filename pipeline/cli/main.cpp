@@ -6,6 +6,7 @@
 #include "symremesh/core/errors.h"
 #include "symremesh/core/parallel.h"
 #include "symremesh/pipeline/atomic_file.h"
+#include "symremesh/pipeline/batch.h"
 #include "symremesh/pipeline/demo_model.h"
 #include "symremesh/pipeline/evaluate.h"
 #include "symremesh/pipeline/mesh_io.h"
@@ -16,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -45,10 +47,20 @@ void addPlaneOptions(CLI::App* cmd, PlaneArgs& p, bool allowNoSymmetry) {
   if (allowNoSymmetry) cmd->add_flag("--no-symmetry", p.noSymmetry, "plain VSA: use no symmetry plane");
 }
 
-void addRemeshOptions(CLI::App* cmd, RemeshOptions& r, std::string& proxyMap) {
-  PartitionOptions& p = r.partition;
-  cmd->add_option("--proxies,-k", p.proxies, "number of proxies (planar regions)")
+void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
+  PartitionOptions& p = o.remeshOptions.partition;
+  CLI::Option* proxies = cmd->add_option("--proxies,-k", p.proxies, "number of proxies (planar regions)")
       ->check(CLI::Range(1, 1000000))->capture_default_str();
+  CLI::Option* faces = cmd->add_option("--faces", o.targetFaces, "target face count: the proxy count is searched")
+      ->check(CLI::Range(4, 100000000));
+  CLI::Option* error = cmd->add_option("--error", o.targetError,
+                                       "target RMSD as a fraction of the bbox diagonal (0.01 = 1 %): the proxy count is searched")
+      ->check(CLI::Range(1e-7, 0.5));
+  faces->excludes(proxies)->excludes(error);
+  error->excludes(proxies);
+  faces->each([&o](const std::string&) { o.target = TargetKind::kFaces; });
+  error->each([&o](const std::string&) { o.target = TargetKind::kError; });
+  std::string& proxyMap = o.proxyMap;
   cmd->add_option("--iterations", p.iterations, "maximum Lloyd iterations")
       ->check(CLI::Range(0, 100000))->capture_default_str();
   cmd->add_option("--alpha", p.alpha, "position weight of the combined metric (0 = pure L2,1)")
@@ -112,7 +124,7 @@ int main(int argc, char** argv) {
   CLI::App* remesh = app.add_subcommand("remesh", "simplify with the given planes (plain VSA without planes)");
   remesh->add_option("input", rem.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
   remesh->add_option("-o,--output", rem.output, "output mesh (.ply, .obj, .off)")->required();
-  addRemeshOptions(remesh, rem.remeshOptions, rem.proxyMap);
+  addRemeshOptions(remesh, rem);
   addPlaneOptions(remesh, remPlanes, false);
   remesh->add_option("--report", rem.reportPath, "write the JSON report");
   remesh->add_flag("--force,-f", common.force, "overwrite existing output files");
@@ -120,10 +132,18 @@ int main(int argc, char** argv) {
   // --- run ---
   RunOptions run;
   PlaneArgs runPlanes;
+  std::vector<std::string> runInputs;
+  std::string summaryPath;
+  int concurrentFiles = 2;
   CLI::App* runCmd = app.add_subcommand("run", "repair, detect symmetry and remesh in one command");
-  runCmd->add_option("input", run.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
-  runCmd->add_option("-o,--output", run.output, "output mesh (.ply, .obj, .off)")->required();
-  addRemeshOptions(runCmd, run.remeshOptions, run.proxyMap);
+  runCmd->add_option("inputs", runInputs,
+                     "input mesh (OBJ, PLY, OFF, STL); several files or folders run as a batch")->required();
+  runCmd->add_option("-o,--output", run.output,
+                     "output mesh (.ply, .obj, .off); in a batch a template such as out/{name}.ply")->required();
+  runCmd->add_option("--summary", summaryPath, "batch: summary JSON (default: summary.json beside the outputs)");
+  runCmd->add_option("--jobs", concurrentFiles, "batch: files processed at the same time")
+      ->check(CLI::Range(1, 64))->capture_default_str();
+  addRemeshOptions(runCmd, run);
   addDetectOptions(runCmd, run.detect);
   addPlaneOptions(runCmd, runPlanes, true);
   runCmd->add_option("--planes-out", run.planesOut, "write the planes used (JSON)");
@@ -186,7 +206,25 @@ int main(int argc, char** argv) {
       run.givenPlanes = collectPlanes(runPlanes);
       run.planeSource = runPlanes.noSymmetry ? PlaneSource::kNone
                         : run.givenPlanes.empty() ? PlaneSource::kDetect : PlaneSource::kGiven;
-      return runWithPrinter(run, common, false);
+      const bool batch = runInputs.size() > 1 || std::filesystem::is_directory(runInputs.front());
+      if (!batch) {
+        run.input = runInputs.front();
+        return runWithPrinter(run, common, false);
+      }
+      BatchOptions b;
+      b.inputs = runInputs;
+      b.run = run;
+      b.summaryPath = summaryPath;
+      b.concurrentFiles = concurrentFiles;
+      ThreadLimit limit(common.threads);
+      const BatchResult r = runBatch(b, [&](const std::string& line) {
+        if (!common.quiet || line.rfind("failed", 0) == 0 || line.find("warning") != std::string::npos) std::cerr << line << "\n";
+      });
+      if (!common.quiet) {
+        std::cerr << (r.items.size() - r.failed) << " of " << r.items.size() << " files done, "
+                  << r.failed << " failed; summary: " << r.summaryPath << "\n";
+      }
+      return r.failed == 0 ? 0 : static_cast<int>(ExitCode::kProcessingFailed);
     }
     if (evalCmd->parsed()) {
       ThreadLimit limit(common.threads);

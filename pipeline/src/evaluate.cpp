@@ -194,6 +194,17 @@ double symmetryError(const IndexedMesh& mesh, const Plane& plane, int samples, s
   return rms(field.distances(pts)) / diagonal;
 }
 
+std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane, double diagonal) {
+  if (diagonal <= 0.0) diagonal = boundingBox(mesh.positions).diagonal();
+  std::vector<float> out(mesh.numVertices(), 0.0f);
+  if (diagonal <= 0.0 || mesh.triangles.empty()) return out;
+  std::vector<Vec3> reflected(mesh.numVertices());
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v) reflected[v] = plane.reflectPoint(mesh.positions[v]);
+  const std::vector<double> d = DistanceField(mesh).distances(reflected);
+  for (std::size_t v = 0; v < d.size(); ++v) out[v] = static_cast<float>(d[v] / diagonal);
+  return out;
+}
+
 EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
                         const std::vector<Plane>& planes, const EvaluateOptions& options) {
   options.validate();

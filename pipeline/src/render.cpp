@@ -82,15 +82,14 @@ class Camera {
     halfWidth_ = 0.5 * view.width;
     halfHeight_ = 0.5 * view.height;
 
-    // Phase 2: eye distance such that everything within the (plane-padded) bounding sphere lies
-    // in front of the eye and inside the field of view.
+    // Phase 2: eye distance such that the bounding sphere of the box grown for the planes (by
+    // `padding` times the diagonal on each side, so the radius by at most 2 sqrt(3) padding
+    // radii) lies in front of the eye, seen under the field of view.
     center_ = box.center();
-    double radius = 0.5 * box.diagonal();
-    if (!(radius > 0.0)) radius = 1.0;  // a single point
-    const double reach = radius * (1.0 + 2.0 * padding);
+    radius_ = 0.5 * box.diagonal();
+    if (!(radius_ > 0.0)) radius_ = 1.0;  // a single point
+    const double reach = radius_ * (1.0 + 2.0 * std::sqrt(3.0) * padding);
     distance_ = orthographic_ ? 2.0 * reach : reach / std::sin(0.5 * view.fieldOfView * kDegree);
-
-    radius_ = radius;
   }
 
   // Zooms so that every point of `points` (all meshes' vertices and plane polygons) projects into

@@ -11,6 +11,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 namespace symremesh {
@@ -65,6 +68,74 @@ std::vector<Plane> plainPlanes(const std::vector<SymmetryPlane>& planes) {
   return out;
 }
 
+// Runs remesh once per candidate proxy count until the target is met (or the step budget is
+// spent) and returns the best run. Face counts grow and errors shrink roughly in proportion to
+// the proxy count, so each step rescales K by the ratio of target to reached value, within the
+// bracket of counts already known to undershoot / overshoot.
+RemeshResult remeshToTarget(const SurfaceMesh& mesh, const IndexedMesh& input,
+                            const std::vector<SymmetryPlane>& planes, const RunOptions& o,
+                            const ProgressCallback& progress, const std::function<void(const std::string&)>& say,
+                            nlohmann::json& record) {
+  RemeshOptions ro = o.remeshOptions;
+  if (o.target == TargetKind::kProxies) return remeshSurface(mesh, planes, ro, progress);
+  const int maxK = std::max(1, static_cast<int>(mesh.number_of_faces()));
+  const bool faces = o.target == TargetKind::kFaces;
+  EvaluateOptions quick = o.evaluation;
+  quick.samples = std::min(quick.samples, 20000);
+  quick.selfIntersections = false;
+  std::vector<Plane> plain;
+  for (const auto& p : planes) plain.push_back(p.plane);
+  auto measure = [&](const RemeshResult& r) {
+    const IndexedMesh out = toIndexedMesh(r.mesh);
+    return faces ? static_cast<double>(out.numFaces()) : evaluate(input, out, plain, quick).rmsd;
+  };
+  int k = faces ? std::clamp(o.targetFaces / 6, 4, maxK) : std::clamp(ro.partition.proxies, 4, maxK);
+  int below = 0, above = maxK + 1;  // faces: K with too few faces / too many; error: K too coarse / fine enough
+  RemeshResult best;
+  double bestGap = std::numeric_limits<double>::infinity();
+  int bestK = k;
+  nlohmann::json steps = nlohmann::json::array();
+  for (int step = 0; step < o.maxTargetSteps; ++step) {
+    ro.partition.proxies = k;
+    RemeshResult r = remeshSurface(mesh, planes, ro, progress);
+    const double value = measure(r);
+    steps.push_back({{"proxies", k}, {faces ? "faces" : "rmsd", value}});
+    say("target search: " + std::to_string(k) + " proxies -> " +
+        (faces ? std::to_string(static_cast<long>(value)) + " faces" : std::to_string(value) + " RMSD"));
+    bool better;
+    if (faces) {
+      const double gap = std::abs(value - o.targetFaces) / o.targetFaces;
+      better = gap < bestGap;
+      if (better) bestGap = gap;
+      if (value < o.targetFaces) below = std::max(below, k); else above = std::min(above, k);
+    } else {
+      // Prefer the smallest K meeting the error; until one does, the most accurate.
+      const bool meets = value <= o.targetError;
+      const double gap = meets ? k : maxK + 1 + value;
+      better = gap < bestGap;
+      if (better) bestGap = gap;
+      if (meets) above = std::min(above, k); else below = std::max(below, k);
+    }
+    if (better) {
+      best = std::move(r);
+      bestK = k;
+    }
+    if (faces && bestGap < 0.05) break;
+    // Next candidate: proportional rescaling, kept strictly inside the bracket.
+    const double ratio = faces ? o.targetFaces / std::max(1.0, value) : std::max(0.05, value / o.targetError);
+    int next = static_cast<int>(std::lround(k * std::clamp(ratio, 0.25, 4.0)));
+    if (next <= below || next >= above) next = (below + std::min(above, maxK + 1)) / 2;
+    next = std::clamp(next, 1, maxK);
+    if (next == k || next <= below || next >= above) break;
+    k = next;
+  }
+  record = {{"kind", faces ? "faces" : "error"},
+            {"requested", faces ? nlohmann::json(o.targetFaces) : nlohmann::json(o.targetError)},
+            {"proxies", bestK},
+            {"steps", steps}};
+  return best;
+}
+
 }  // namespace
 
 RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, const LogCallback& log) {
@@ -76,6 +147,11 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   o.repair.validate();
   if (o.planeSource == PlaneSource::kDetect) o.detect.validate();
   if (o.remesh) o.remeshOptions.validate();
+  if (o.target == TargetKind::kFaces && o.targetFaces < 4) throw UsageError("--faces must be at least 4");
+  if (o.target == TargetKind::kError && !(o.targetError > 0.0 && o.targetError < 1.0)) {
+    throw UsageError("--error must be in (0, 1) (a fraction of the bounding-box diagonal)");
+  }
+  if (o.maxTargetSteps < 1) throw UsageError("the target search needs at least one step");
   if (o.evaluate) o.evaluation.validate();
   checkOutputs(o);
 
@@ -129,7 +205,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   IndexedMesh output;
   if (o.remesh) {
     t0 = Clock::now();
-    remeshed = remeshSurface(repaired.mesh, planes, o.remeshOptions, progress);
+    nlohmann::json target;
+    remeshed = remeshToTarget(repaired.mesh, input, planes, o, progress, say, target);
+    if (!target.is_null()) report["target"] = target;
     timings.push_back({"remesh", secondsSince(t0)});
     for (const std::string& w : remeshed.partition.warnings) say("warning: " + w);
     output = toIndexedMesh(remeshed.mesh);
@@ -145,7 +223,8 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
       patchCounts.push_back(static_cast<int>(s.size()));
       symmetric += s.size() > 1;
     }
-    report["remesh"] = {{"proxies_requested", o.remeshOptions.partition.proxies},
+    report["remesh"] = {{"proxies_requested", o.target == TargetKind::kProxies ? o.remeshOptions.partition.proxies
+                                                                           : report["target"]["proxies"].get<int>()},
                         {"proxies", proxies},
                         {"symmetric_proxies", symmetric},
                         {"patches_per_proxy", patchCounts},

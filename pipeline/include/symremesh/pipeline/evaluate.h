@@ -56,6 +56,10 @@ MeshStats meshStats(const IndexedMesh& mesh, bool testSelfIntersections);
 double symmetryError(const IndexedMesh& mesh, const Plane& plane, int samples, std::uint64_t seed,
                      double diagonal = 0.0);
 
+// Per-vertex symmetry deviation (the paper's Figure 8): the distance from the reflection of each
+// vertex of `mesh` to `mesh`, divided by `diagonal` (the mesh's own when 0).
+std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane, double diagonal = 0.0);
+
 EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
                         const std::vector<Plane>& planes, const EvaluateOptions& options = {});
 

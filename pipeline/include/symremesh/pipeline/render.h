@@ -46,7 +46,7 @@ enum class Lighting {
 
 struct RenderOptions {
   RenderView view;
-  int columns = 0;  // panels per row of the grid (0 = all panels in one row)
+  int columns = 0;  // panels per row, >= 0 (0, or more than there are panels: all in one row)
   Lighting lighting = Lighting::kHeadlight;
   double ambient = 0.2;           // ambient share of the brightness in [0, 1]; Lambert the rest
   double margin = 0.04;           // empty border on each side, fraction of the panel, [0, 0.45]
@@ -90,10 +90,12 @@ struct Image {
 // cyan, green, yellow, to red at t = 1; t outside [0, 1] saturates.
 Rgb heatColor(double t);
 
-// Renders the panels into a grid of `columns` (or one row) cells of view.width x view.height
-// pixels, filled row by row; unused cells are background. Throws UsageError for invalid options,
-// no panels, a null mesh, or colour/value arrays whose size does not match the mesh, and
-// InputError for triangle indices out of range.
+// Renders the panels into a grid of cells of view.width x view.height pixels, `columns` per row
+// (see RenderOptions), filled row by row; unused cells of the last row are background. All
+// panels share one camera: it orbits the centre of the union of the meshes' bounding boxes and
+// zooms to fit all their vertices and plane overlays, so equal geometry lands on equal pixels.
+// Throws UsageError for invalid options, no panels, a null mesh, or colour/value arrays whose size
+// does not match the mesh, and InputError for triangle indices out of range.
 Image renderPanels(const std::vector<RenderPanel>& panels, const RenderOptions& options = {});
 
 // Writes `image` as PNG to `out`; throws OutputError when the stream fails.

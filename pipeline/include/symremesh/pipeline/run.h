@@ -24,6 +24,13 @@ enum class PlaneSource {
   kNone,    // plain VSA (--no-symmetry; the default of `remesh` without planes)
 };
 
+// What the user asked for: a proxy count, a face count or an approximation error.
+enum class TargetKind {
+  kProxies,  // --proxies K (RemeshOptions::partition.proxies)
+  kFaces,    // --faces F: the proxy count is searched so the output has about F faces
+  kError,    // --error E: the smallest proxy count found whose RMSD is <= E (fraction of the diagonal)
+};
+
 struct RunOptions {
   std::string input;            // mesh file
   std::string output;           // simplified mesh; empty in detect-only mode
@@ -35,6 +42,10 @@ struct RunOptions {
   bool remesh = true;           // false: detect only
   bool evaluate = true;         // evaluate the result against the input (in the report)
   PlaneSource planeSource = PlaneSource::kDetect;
+  TargetKind target = TargetKind::kProxies;
+  int targetFaces = 0;          // for kFaces (>= 4)
+  double targetError = 0.0;     // for kError, in (0, 1)
+  int maxTargetSteps = 8;       // remesh runs allowed for the kFaces / kError search
   std::vector<SymmetryPlane> givenPlanes;
   RepairOptions repair;
   DetectOptions detect;
