@@ -9,6 +9,12 @@ set(SYMREMESH_PARTITION_SOURCES
 )
 # ... and the meshing sources (anchors, chords, triangulation, flips, validity repair, one call).
 set(SYMREMESH_MESHING_SOURCES
+  src/patch_mesh.cpp
+  src/anchors.cpp
+  src/chords.cpp
+  src/triangulate.cpp
+  src/edge_flips.cpp
+  src/mesh_validity.cpp
   src/meshing.cpp
   src/remesh.cpp
 )

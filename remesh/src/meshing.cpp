@@ -1,1 +1,122 @@
-// (being written)
+// Symmetric meshing of a partition, one call over the stages: anchors + correspondences (§3.3,
+// §3.5), chords + secondary points (§3.3), the Dijkstra dual (§3.4), per-proxy edge flips (§3.4),
+// then validity checks with local repair until the output is a valid mesh (issue 5).
+#include "symremesh/remesh/meshing.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/remesh/anchors.h"
+#include "symremesh/remesh/chords.h"
+#include "symremesh/remesh/edge_flips.h"
+#include "symremesh/remesh/mesh_validity.h"
+#include "symremesh/remesh/patch_mesh.h"
+#include "symremesh/remesh/triangulate.h"
+
+#include <chrono>
+
+namespace symremesh {
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTiming>& timings) : timings_(timings) {}
+  void lap(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    timings_.push_back({stage, std::chrono::duration<double>(now - last_).count()});
+    last_ = now;
+  }
+
+ private:
+  std::vector<StageTiming>& timings_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
+  IndexedMesh out;
+  std::vector<int> index(points.size(), -1);
+  for (const auto& t : dual.faces) {
+    std::array<int, 3> face{};
+    for (int k = 0; k < 3; ++k) {
+      if (index[t[k]] < 0) {
+        index[t[k]] = static_cast<int>(out.positions.size());
+        out.positions.push_back(points.points[t[k]].position);
+      }
+      face[k] = index[t[k]];
+    }
+    out.triangles.push_back(face);
+  }
+  return toSurfaceMesh(out);
+}
+
+}  // namespace
+
+void MeshingOptions::validate() const {
+  if (!(chordError > 0.0)) throw UsageError("meshing: chordError must be > 0");
+  if (!(anchorMatchDistance >= 0.0)) throw UsageError("meshing: anchorMatchDistance must be >= 0");
+  if (maxRepairRounds < 0) throw UsageError("meshing: maxRepairRounds must be >= 0");
+}
+
+MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
+                          const ProgressCallback& progress) {
+  options.validate();
+  MeshingResult result;
+  MeshingReport& report = result.report;
+  StageClock clock(report.timings);
+
+  // Phase 1: the flattened partition.
+  reportProgress(progress, "meshing", 0.0);
+  const PatchMesh mesh = buildPatchMesh(partition);
+  clock.lap("meshing: patches");
+
+  // Phase 2: anchors, chords, correspondences, secondary points.
+  std::vector<char> isAnchor = findAnchorVertices(mesh, options.planeAnchors);
+  ChordSet chords = traceChords(mesh, isAnchor);
+  MeshPoints points = placeAnchors(mesh, isAnchor, options.anchorMatchDistance);
+  matchChords(mesh, points, chords);
+  report.anchors = points.size();
+  for (const MeshPoint& p : points.points) report.mirroredAnchors += p.partner >= 0 ? 1 : 0;
+  placeSecondaryPoints(mesh, options.chordError, options.dihedralWeight, chords, points);
+  report.secondaryPoints = points.size() - report.anchors;
+  clock.lap("meshing: anchors and chords");
+  reportProgress(progress, "meshing", 0.3);
+
+  // Phase 3: dual triangulation, flips, check; repair locally until valid.
+  RepairState repair;
+  DualMesh dual;
+  for (int round = 0;; ++round) {
+    mirrorPartners(mesh, points);
+    const VertexLabels labels = labelVertices(mesh, chords, points);
+    dual = dualTriangles(mesh, labels);
+    if (options.flipEdges) report.flips += flipEdgesPerPatch(mesh, points, dual);
+    report.collapses += collapseDegenerateFaces(mesh, points, dual);
+    ValidityCheck check = checkDualMesh(mesh, chords, points, dual, options.checkSelfIntersections);
+    report.repairRounds = round;
+    if (check.valid()) {
+      report.valid = true;
+      break;
+    }
+    if (round == 0) report.notes.push_back("dual triangulation needed repair: " + check.summary());
+    if (round >= options.maxRepairRounds) {
+      report.notes.push_back("repair did not converge (" + check.summary() +
+                             "): the output is the input mesh");
+      report.fellBackToInput = true;
+      break;
+    }
+    repairAtDefects(mesh, labels, check, chords, points, repair);
+    reportProgress(progress, "meshing", 0.3 + 0.6 * round / (options.maxRepairRounds + 1.0));
+  }
+  report.repairsAddedPoints = repair.addedPoints;
+  report.repairsRetriangulated = repair.retriangulated;
+  report.fullFallbacks = repair.fullFallbacks;
+  clock.lap("meshing: triangulate and repair");
+
+  // Phase 4: the output mesh.
+  if (report.fellBackToInput) {
+    result.mesh = partition.split.mesh;
+  } else {
+    result.mesh = outputMesh(points, dual);
+  }
+  reportProgress(progress, "meshing", 1.0);
+  return result;
+}
+
+}  // namespace symremesh

@@ -10,3 +10,10 @@ symremesh_add_test(remesh_partition_tests
     mirror_map_test.cpp
     vsa_partition_test.cpp
   LIBS symremesh_remesh)
+
+# Meshing tests (owned by the meshing work).
+symremesh_add_test(remesh_meshing_tests
+  SOURCES
+    meshing_test_partition.cpp
+    meshing_test.cpp
+  LIBS symremesh_remesh symremesh_pipeline)

@@ -15,6 +15,11 @@ struct MeshingOptions {
   double chordError = 0.2;     // secondary point split threshold, relative to the chord length
   bool dihedralWeight = true;  // weight the split distance by sin of the dihedral angle
   bool flipEdges = true;       // per-proxy edge flips after the dual triangulation
+  bool planeAnchors = true;    // split vertices on a plane between two patches become anchors (§3.5)
+  double anchorMatchDistance = 0.05;  // max distance of a corresponding anchor from the reflected
+                                      // one, fraction of the bounding-box diagonal
+  int maxRepairRounds = 60;    // validity repair rounds before falling back to the input mesh
+  bool checkSelfIntersections = true;  // CGAL PMP self-intersection test of the output
 
   void validate() const;       // throws UsageError
 };
@@ -24,9 +29,14 @@ struct MeshingReport {
   int mirroredAnchors = 0;         // anchors placed as exact mirror images of a partner
   int secondaryPoints = 0;
   int flips = 0;
+  int collapses = 0;               // degenerate faces removed by an edge collapse
   int repairsAddedPoints = 0;      // points added by the validity repair
   int repairsRetriangulated = 0;   // proxies re-triangulated by the validity repair
-  bool valid = false;              // 2-manifold, oriented, no degenerate faces
+  int repairRounds = 0;            // rounds of check + repair until the output was valid
+  int fullFallbacks = 0;           // patches that fell back to all their vertices
+  bool fellBackToInput = false;    // the repair did not converge: the output is the (split) input
+  bool valid = false;              // 2-manifold, oriented, no degenerate faces, (checked) no
+                                   // self-intersections, input topology per component
   std::vector<std::string> notes;
   std::vector<StageTiming> timings;
 };
@@ -36,6 +46,8 @@ struct MeshingResult {
   MeshingReport report;
 };
 
+// Meshes a partition: anchors and correspondences, chords and secondary points, the Dijkstra
+// dual, per-proxy flips, then check and local repair until the output is valid.
 MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
                           const ProgressCallback& progress = {});
 

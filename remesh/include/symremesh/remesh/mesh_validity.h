@@ -1,0 +1,60 @@
+// Validity of the dual mesh and its local repair (issue 5: the output is always a 2-manifold,
+// consistently oriented, closed where the input is closed, free of degenerate faces and of
+// self-intersections). The checks: every directed edge once, every undirected edge in at most two
+// faces, one fan per vertex, border edges exactly on the mesh borders' chords, per component one
+// piece with the input's Euler characteristic, no face of height below kDegenerateHeight x diagonal,
+// no intersecting faces (CGAL PMP). The repair adds points where the dual broke — interior points
+// at the farthest vertex of the broken cells, chord points on long chord pieces, mirrored when the
+// patch has a mirror — so the broken proxy is re-triangulated finer; a proxy that keeps breaking
+// falls back to all of its vertices (its original triangles).
+#pragma once
+
+#include "symremesh/remesh/triangulate.h"
+
+#include <string>
+#include <vector>
+
+namespace symremesh {
+
+constexpr double kDegenerateHeight = 1e-9;
+
+struct ValidityCheck {
+  int nonManifoldEdges = 0;    // directed edge repeated or undirected edge in three or more faces
+  int nonManifoldVertices = 0; // more than one fan
+  int wrongBorderEdges = 0;    // border edge not on a mesh border, or a mesh border edge missing
+  int topologyMismatches = 0;  // components split, merged, lost or with another Euler characteristic
+  int degenerateFaces = 0;
+  int selfIntersections = 0;   // intersecting face pairs
+  std::vector<int> badPatches; // sorted, unique
+  std::vector<int> badPoints;  // sorted, unique
+
+  bool valid() const {
+    return nonManifoldEdges == 0 && nonManifoldVertices == 0 && wrongBorderEdges == 0 &&
+           topologyMismatches == 0 && degenerateFaces == 0 && selfIntersections == 0;
+  }
+  std::string summary() const;
+};
+
+// Checks `dual` (positions from `points`). Self-intersections are only tested (when
+// `selfIntersections`) once the combinatorial checks pass.
+ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
+                            const DualMesh& dual, bool selfIntersections = true);
+
+// Collapses the shortest edge of every degenerate face where the link condition allows it (the
+// point of higher rank merges into the other, so mirrored faces collapse alike); returns the
+// number of collapses.
+int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, DualMesh& dual);
+
+// Per-patch repair state: how often each patch broke.
+struct RepairState {
+  std::vector<int> level;        // per patch
+  int addedPoints = 0;
+  int retriangulated = 0;        // patch repairs performed
+  int fullFallbacks = 0;         // patches replaced by all their vertices
+};
+
+// Adds points in the broken patches of `check` (and their mirrors); returns the points added.
+int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const ValidityCheck& check,
+                    ChordSet& chords, MeshPoints& points, RepairState& state);
+
+}  // namespace symremesh

@@ -1,0 +1,59 @@
+// The partition flattened for the meshing stages: the split mesh as arrays with per-face patches
+// (a patch is one (proxy, transform) pair, paper §3.2), corner adjacency, length-weighted vertex
+// neighbourhoods, the patch and vertex mirror maps of every plane, and the per-component topology
+// the output must keep. Built once in O(n log n); every later stage reads it.
+#pragma once
+
+#include "symremesh/core/plane.h"
+#include "symremesh/remesh/partition.h"
+
+#include <array>
+#include <vector>
+
+namespace symremesh {
+
+// One patch: the faces of `proxy` labelled with `transform`; its plane in mesh coordinates is
+// T_transform applied to the proxy's plane.
+struct Patch {
+  int proxy = 0;
+  int transform = 0;
+  Vec3 center = Vec3::Zero();   // a point of the patch plane, mesh coordinates
+  Vec3 normal = Vec3::UnitZ();  // unit normal of the patch plane, mesh coordinates
+  std::vector<int> mirror;      // per plane: the patch its faces reflect onto, or -1
+
+  Vec3 project(const Vec3& p) const { return p - (p - center).dot(normal) * normal; }
+};
+
+struct PatchMesh {
+  std::vector<Vec3> positions;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> facePatch;                      // per face: patch index
+  std::vector<Patch> patches;
+  std::vector<Plane> planes;                       // the partition's symmetry planes
+  std::vector<int> vertexOnPlane;                  // per vertex: plane index it was split on, or -1
+  std::vector<std::array<int, 3>> oppositeFace;    // per face corner k: face across edge (k, k+1), -1 on a border
+  std::vector<int> vertexFaceStart;                // CSR of the faces around each vertex (size V + 1)
+  std::vector<int> vertexFaces;
+  std::vector<int> neighborStart;                  // CSR of vertex neighbours (size V + 1)
+  std::vector<int> neighbors;
+  std::vector<double> neighborLength;              // length of the edge to each neighbour
+  std::vector<std::vector<int>> vertexMirror;      // per plane, per vertex: the vertex at its mirror image or -1
+  std::vector<int> vertexComponent;                // connected component of each vertex
+  std::vector<int> componentEuler;                 // V - E + F of each component
+  std::vector<int> componentBorderEdges;           // border edges of each component
+  double diagonal = 1.0;                           // bounding-box diagonal
+
+  int numVertices() const { return static_cast<int>(positions.size()); }
+  int numFaces() const { return static_cast<int>(triangles.size()); }
+  int numComponents() const { return static_cast<int>(componentEuler.size()); }
+  // Reflection of a point in plane k.
+  Vec3 reflect(int plane, const Vec3& p) const { return planes[plane].reflectPoint(p); }
+};
+
+// Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex.
+constexpr double kMirrorVertexTolerance = 1e-7;
+
+// Flattens a partition. Throws ProcessingError when the labels do not match the mesh.
+PatchMesh buildPatchMesh(const Partition& partition);
+
+}  // namespace symremesh

@@ -1,0 +1,48 @@
+// The Dijkstra dual triangulation (paper §3.4; REFERENCE.md §3): every mesh vertex gets the label
+// of a point (anchor, secondary or interior point). Chord vertices take the nearer point along
+// their chord, so both patches of a chord agree on it; the vertices inside a patch take the label
+// of the nearest boundary vertex by a length-weighted multi-source Dijkstra that never leaves the
+// patch (a discrete Voronoi diagram per proxy). A face with three different labels becomes an
+// output triangle. This is a contraction of every label's cell to its point, so when the cells are
+// disks that meet properly the output has the topology of the input; mesh_validity checks that.
+#pragma once
+
+#include "symremesh/remesh/chords.h"
+
+#include <array>
+#include <vector>
+
+namespace symremesh {
+
+struct VertexLabels {
+  std::vector<int> label;          // per vertex: point index
+  std::vector<double> distance;    // per vertex: length of its path to the point
+  std::vector<char> flooded;       // per vertex: labelled by the flood (patch interior, not a point)
+};
+
+// Equal distances are broken by MeshPoints::rank, so mirrored patches flood alike.
+VertexLabels labelVertices(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points);
+
+// Copies the labels of every leading vertex onto its mirror vertex (label -> its partner), so that
+// mirrored patches get mirrored cells even where the mesh is only symmetric up to rounding.
+// The leading side is the lower patch index (lower chord index on chords). Called by labelVertices.
+void symmetrizeLabels(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
+                      VertexLabels& labels);
+
+struct DualMesh {
+  std::vector<std::array<int, 3>> faces;  // point indices, oriented as the mesh
+  std::vector<int> facePatch;             // patch of the mesh face each came from
+  std::vector<int> mergedInto;            // per point: the point a collapse merged it into, or -1
+
+  // The point that stands for `p` after collapses.
+  int resolve(int p) const {
+    while (p < static_cast<int>(mergedInto.size()) && mergedInto[p] >= 0) p = mergedInto[p];
+    return p;
+  }
+};
+
+// The faces with three labels. A triangle that appears with both orientations is dropped (a
+// collapsed bubble); repeats of one orientation are kept once.
+DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels);
+
+}  // namespace symremesh

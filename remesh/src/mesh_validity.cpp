@@ -1,0 +1,427 @@
+// Validity checks of the dual mesh and the local repair (issue 5; REFERENCE.md §3 on CGAL VSA's
+// failures: non-manifold and self-intersecting output at low and high proxy counts). The dual is
+// a contraction of label cells; adding points splits cells, and with every vertex a point the
+// dual is the input itself, so repeated local refinement always ends in a valid mesh when the
+// input is valid.
+#include "symremesh/remesh/mesh_validity.h"
+
+#include "symremesh/core/surface_mesh.h"
+
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace symremesh {
+namespace {
+
+constexpr int kFallbackLevel = 6;  // repairs of one patch before it falls back to all its vertices
+
+std::uint64_t edgeKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+}  // namespace
+
+std::string ValidityCheck::summary() const {
+  std::ostringstream s;
+  s << nonManifoldEdges << " non-manifold edges, " << nonManifoldVertices << " non-manifold vertices, "
+    << wrongBorderEdges << " wrong border edges, " << topologyMismatches << " topology mismatches, "
+    << degenerateFaces << " degenerate faces, " << selfIntersections << " self-intersections";
+  return s.str();
+}
+
+ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
+                            const DualMesh& dual, bool selfIntersections) {
+  ValidityCheck check;
+  const int nf = static_cast<int>(dual.faces.size());
+  std::vector<char> badFace(nf, 0);
+  std::set<int> badPatches, badPoints;
+
+  // Phase 1: directed and undirected edges.
+  std::unordered_map<std::uint64_t, int> directed;
+  std::unordered_map<std::uint64_t, std::vector<int>> undirected;
+  directed.reserve(3 * nf);
+  undirected.reserve(3 * nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = dual.faces[f][k], b = dual.faces[f][(k + 1) % 3];
+      auto [it, inserted] = directed.emplace(edgeKey(a, b), f);
+      if (!inserted) {
+        check.nonManifoldEdges += 1;
+        badFace[f] = badFace[it->second] = 1;
+      }
+      undirected[edgeKey(std::min(a, b), std::max(a, b))].push_back(f);
+    }
+  std::unordered_set<std::uint64_t> expectedBorder;
+  for (const Chord& chord : chords.chords) {
+    if (chord.right >= 0) continue;
+    for (std::size_t s = 0; s + 1 < chord.pointIndices.size(); ++s) {
+      const int a = dual.resolve(points.pointOfVertex[chord.path[chord.pointIndices[s]]]);
+      const int b = dual.resolve(points.pointOfVertex[chord.path[chord.pointIndices[s + 1]]]);
+      if (a != b) expectedBorder.insert(edgeKey(std::min(a, b), std::max(a, b)));
+    }
+  }
+  for (const auto& [key, faces] : undirected) {
+    if (faces.size() > 2) {
+      check.nonManifoldEdges += 1;
+      for (int f : faces) badFace[f] = 1;
+    } else if (faces.size() == 1 && !expectedBorder.count(key)) {
+      check.wrongBorderEdges += 1;
+      badFace[faces[0]] = 1;
+    }
+  }
+  for (const Chord& chord : chords.chords) {
+    if (chord.right >= 0) continue;
+    for (std::size_t s = 0; s + 1 < chord.pointIndices.size(); ++s) {
+      const int a = dual.resolve(points.pointOfVertex[chord.path[chord.pointIndices[s]]]);
+      const int b = dual.resolve(points.pointOfVertex[chord.path[chord.pointIndices[s + 1]]]);
+      if (a == b) continue;
+      auto it = undirected.find(edgeKey(std::min(a, b), std::max(a, b)));
+      if (it == undirected.end() || it->second.size() != 1) {
+        check.wrongBorderEdges += 1;
+        badPatches.insert(chord.left);
+        badPoints.insert(a);
+        badPoints.insert(b);
+      }
+    }
+  }
+
+  // Phase 2: one fan per vertex (the link of a vertex is one path or one cycle).
+  std::vector<int> start(points.size() + 1, 0), incident(3 * nf);
+  for (const auto& t : dual.faces)
+    for (int v : t) start[v + 1] += 1;
+  for (int p = 0; p < points.size(); ++p) start[p + 1] += start[p];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int v : dual.faces[f]) incident[fill[v]++] = f;
+  }
+  for (int p = 0; p < points.size(); ++p) {
+    const int count = start[p + 1] - start[p];
+    if (count == 0) continue;
+    std::unordered_map<int, int> next;
+    std::unordered_set<int> targets;
+    for (int i = start[p]; i < start[p + 1]; ++i) {
+      const auto& t = dual.faces[incident[i]];
+      const int k = t[0] == p ? 0 : (t[1] == p ? 1 : 2);
+      next[t[(k + 1) % 3]] = t[(k + 2) % 3];
+      targets.insert(t[(k + 2) % 3]);
+    }
+    int first = -1, open = 0;
+    for (const auto& [from, to] : next) {
+      if (targets.count(from)) continue;
+      open += 1;
+      if (first < 0 || from < first) first = from;
+    }
+    if (first < 0) first = next.begin()->first;  // a closed fan: start anywhere
+    int walked = 0;
+    for (int v = first; walked <= count;) {
+      auto it = next.find(v);
+      if (it == next.end()) break;
+      walked += 1;
+      v = it->second;
+      if (v == first) break;
+    }
+    if (open > 1 || walked != count) {
+      check.nonManifoldVertices += 1;
+      badPoints.insert(p);
+      for (int i = start[p]; i < start[p + 1]; ++i) badFace[incident[i]] = 1;
+    }
+  }
+
+  // Phase 3: degenerate faces.
+  for (int f = 0; f < nf; ++f) {
+    const Vec3& a = points.points[dual.faces[f][0]].position;
+    const Vec3& b = points.points[dual.faces[f][1]].position;
+    const Vec3& c = points.points[dual.faces[f][2]].position;
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const double height = longest > 0.0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+    if (height < kDegenerateHeight * mesh.diagonal) {
+      check.degenerateFaces += 1;
+      badFace[f] = 1;
+    }
+  }
+
+  // Phase 4: per input component one output piece with the same Euler characteristic.
+  std::vector<int> parent(points.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& t : dual.faces) {
+    parent[findRoot(parent, t[1])] = findRoot(parent, t[0]);
+    parent[findRoot(parent, t[2])] = findRoot(parent, t[0]);
+  }
+  const int nc = mesh.numComponents();
+  std::vector<std::set<int>> pieces(nc);
+  std::vector<int> euler(nc, 0);
+  for (int p = 0; p < points.size(); ++p) {
+    if (start[p + 1] == start[p]) continue;
+    const int c = mesh.vertexComponent[points.points[p].vertex];
+    pieces[c].insert(findRoot(parent, p));
+    euler[c] += 1;
+  }
+  for (int f = 0; f < nf; ++f) euler[mesh.vertexComponent[points.points[dual.faces[f][0]].vertex]] += 1;
+  for (const auto& [key, faces] : undirected) {
+    euler[mesh.vertexComponent[points.points[static_cast<int>(key >> 32)].vertex]] -= 1;
+  }
+  std::vector<char> badComponent(nc, 0);
+  for (int c = 0; c < nc; ++c) {
+    if (pieces[c].size() != 1 || euler[c] != mesh.componentEuler[c]) {
+      check.topologyMismatches += 1;
+      badComponent[c] = 1;
+    }
+  }
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    if (badComponent[mesh.vertexComponent[mesh.triangles[f][0]]]) badPatches.insert(mesh.facePatch[f]);
+  }
+
+  // Phase 5: self-intersections, once the mesh is combinatorially sound.
+  if (selfIntersections && check.nonManifoldEdges == 0 && check.nonManifoldVertices == 0 &&
+      check.degenerateFaces == 0 &&
+      check.wrongBorderEdges == 0) {
+    SurfaceMesh out;
+    std::vector<SurfaceMesh::Vertex_index> vertexOf(points.size());
+    for (int p = 0; p < points.size(); ++p) {
+      if (start[p + 1] > start[p]) vertexOf[p] = out.add_vertex(toPoint3(points.points[p].position));
+    }
+    for (const auto& t : dual.faces) out.add_face(vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]]);
+    if (static_cast<int>(out.number_of_faces()) == nf) {
+      std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+      CGAL::Polygon_mesh_processing::self_intersections(out, std::back_inserter(pairs));
+      check.selfIntersections = static_cast<int>(pairs.size());
+      for (const auto& [f, g] : pairs) badFace[f.idx()] = badFace[g.idx()] = 1;
+    } else {
+      check.nonManifoldEdges += 1;  // refused by the half-edge structure
+      std::fill(badFace.begin(), badFace.end(), 1);
+    }
+  }
+
+  for (int f = 0; f < nf; ++f) {
+    if (!badFace[f]) continue;
+    badPatches.insert(dual.facePatch[f]);
+    for (int v : dual.faces[f]) badPoints.insert(v);
+  }
+  check.badPatches.assign(badPatches.begin(), badPatches.end());
+  check.badPoints.assign(badPoints.begin(), badPoints.end());
+  return check;
+}
+
+int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, DualMesh& dual) {
+  dual.mergedInto.resize(points.size(), -1);
+  auto pos = [&](int p) -> const Vec3& { return points.points[p].position; };
+  auto degenerate = [&](const std::array<int, 3>& t) {
+    const Vec3 &a = pos(t[0]), &b = pos(t[1]), &c = pos(t[2]);
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    return !(longest > 0.0) || (b - a).cross(c - a).norm() / longest < kDegenerateHeight * mesh.diagonal;
+  };
+  int collapses = 0;
+  for (int pass = 0; pass < 8; ++pass) {
+    // Phase 1: degenerate faces in shared-rank order.
+    std::vector<std::pair<std::array<int, 3>, int>> order;
+    for (int f = 0; f < static_cast<int>(dual.faces.size()); ++f) {
+      if (!degenerate(dual.faces[f])) continue;
+      std::array<int, 3> key{points.rank(dual.faces[f][0]), points.rank(dual.faces[f][1]),
+                             points.rank(dual.faces[f][2])};
+      std::sort(key.begin(), key.end());
+      order.push_back({key, f});
+    }
+    if (order.empty()) break;
+    std::sort(order.begin(), order.end());
+    std::vector<char> removed(dual.faces.size(), 0);
+    std::vector<char> touched(points.size(), 0);
+    int collapsesThisPass = 0;
+    for (const auto& [key, f] : order) {
+      if (removed[f]) continue;
+      const auto t = dual.faces[f];
+      if (touched[t[0]] || touched[t[1]] || touched[t[2]] || !degenerate(t)) continue;
+      // Phase 2: the shortest edge; the lower-ranked end point stays.
+      int k = 0;
+      for (int i = 1; i < 3; ++i)
+        if ((pos(t[(i + 1) % 3]) - pos(t[i])).norm() < (pos(t[(k + 1) % 3]) - pos(t[k])).norm()) k = i;
+      int keep = t[k], gone = t[(k + 1) % 3];
+      if (std::make_pair(points.rank(gone), gone) < std::make_pair(points.rank(keep), keep)) std::swap(keep, gone);
+      // Phase 3: the link condition: common neighbours are exactly the edge's opposite vertices.
+      std::set<int> nk, ng, opposite;
+      int edgeFaces = 0;
+      bool borderKeep = false, borderGone = false;
+      std::map<std::pair<int, int>, int> edgeUse;
+      for (int g = 0; g < static_cast<int>(dual.faces.size()); ++g) {
+        if (removed[g]) continue;
+        const auto& u = dual.faces[g];
+        const bool hasKeep = u[0] == keep || u[1] == keep || u[2] == keep;
+        const bool hasGone = u[0] == gone || u[1] == gone || u[2] == gone;
+        if (!hasKeep && !hasGone) continue;
+        for (int i = 0; i < 3; ++i) {
+          const int a = u[i], b = u[(i + 1) % 3];
+          if (a == keep || b == keep || a == gone || b == gone) edgeUse[std::minmax(a, b)] += 1;
+          if (hasKeep && u[i] != keep) nk.insert(u[i]);
+          if (hasGone && u[i] != gone) ng.insert(u[i]);
+        }
+        if (hasKeep && hasGone) {
+          edgeFaces += 1;
+          for (int v : u)
+            if (v != keep && v != gone) opposite.insert(v);
+        }
+      }
+      for (const auto& [edge, uses] : edgeUse) {
+        if (uses != 1) continue;
+        if (edge.first == keep || edge.second == keep) borderKeep = true;
+        if (edge.first == gone || edge.second == gone) borderGone = true;
+      }
+      nk.erase(gone);
+      ng.erase(keep);
+      std::vector<int> common;
+      std::set_intersection(nk.begin(), nk.end(), ng.begin(), ng.end(), std::back_inserter(common));
+      const bool borderEdge = edgeFaces == 1;
+      if (common != std::vector<int>(opposite.begin(), opposite.end())) continue;
+      if (borderKeep && borderGone && !borderEdge) continue;
+      if (edgeFaces == 2 && nk.size() + ng.size() - common.size() <= 3 && !borderKeep) continue;  // a tetrahedron
+      // Phase 4: merge `gone` into `keep`.
+      for (int g = 0; g < static_cast<int>(dual.faces.size()); ++g) {
+        if (removed[g]) continue;
+        auto& u = dual.faces[g];
+        const bool hasKeep = u[0] == keep || u[1] == keep || u[2] == keep;
+        for (int& v : u)
+          if (v == gone) {
+            if (hasKeep) removed[g] = 1;
+            v = keep;
+          }
+      }
+      dual.mergedInto[gone] = keep;
+      touched[keep] = touched[gone] = 1;
+      for (int v : common) touched[v] = 1;
+      collapsesThisPass += 1;
+    }
+    // Phase 5: drop the collapsed faces.
+    std::size_t w = 0;
+    for (std::size_t g = 0; g < dual.faces.size(); ++g) {
+      if (removed[g]) continue;
+      dual.faces[w] = dual.faces[g];
+      dual.facePatch[w] = dual.facePatch[g];
+      ++w;
+    }
+    dual.faces.resize(w);
+    dual.facePatch.resize(w);
+    collapses += collapsesThisPass;
+    if (collapsesThisPass == 0) break;
+  }
+  return collapses;
+}
+
+int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const ValidityCheck& check,
+                    ChordSet& chords, MeshPoints& points, RepairState& state) {
+  if (state.level.empty()) state.level.assign(mesh.patches.size(), 0);
+  const int before = points.size();
+  std::vector<char> badPatch(mesh.patches.size(), 0), badPoint(points.size(), 0);
+  for (int p : check.badPatches) badPatch[p] = 1;
+  for (int p : check.badPoints) badPoint[p] = 1;
+
+  // Phase 1: the flooded vertices of the broken patches, and the chords around them.
+  std::vector<std::vector<int>> flooded(mesh.patches.size());
+  for (int v = 0; v < mesh.numVertices(); ++v) {
+    if (!labels.flooded[v] || points.pointOfVertex[v] >= 0) continue;
+    const int patch = mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]];
+    if (badPatch[patch]) flooded[patch].push_back(v);
+  }
+  std::vector<std::vector<int>> chordsOf(mesh.patches.size());
+  for (int c = 0; c < static_cast<int>(chords.chords.size()); ++c) {
+    const Chord& chord = chords.chords[c];
+    if (badPatch[chord.left]) chordsOf[chord.left].push_back(c);
+    if (chord.right >= 0 && badPatch[chord.right]) chordsOf[chord.right].push_back(c);
+  }
+  auto addInterior = [&](int patch, int v) {
+    if (points.pointOfVertex[v] >= 0) return;
+    const int p = points.add(v, mesh.positions[v], PointKind::kInterior);
+    for (int k = 0; k < static_cast<int>(mesh.planes.size()); ++k) {
+      const int mirrorPatch = mesh.patches[patch].mirror[k];
+      const int m = mesh.vertexMirror[k][v];
+      if (mirrorPatch < 0 || m < 0 || m == v || !labels.flooded[m] || points.pointOfVertex[m] >= 0) continue;
+      if (mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[m]]] != mirrorPatch) continue;
+      const int q = points.add(m, mesh.reflect(k, mesh.positions[v]), PointKind::kInterior);
+      points.pair(p, q, k);
+      break;
+    }
+  };
+  // The longest chord piece with inner vertices around a patch gets a point at its arc middle.
+  auto splitLongestChordPiece = [&](int patch) {
+    int bestChord = -1, bestIndex = -1;
+    double bestLength = 0.0;
+    for (int c : chordsOf[patch]) {
+      const Chord& chord = chords.chords[c];
+      for (std::size_t s = 0; s + 1 < chord.pointIndices.size(); ++s) {
+        const int i = chord.pointIndices[s], j = chord.pointIndices[s + 1];
+        if (j - i < 2 || chord.arc[j] - chord.arc[i] <= bestLength) continue;
+        bestLength = chord.arc[j] - chord.arc[i];
+        bestChord = c;
+        const double middle = 0.5 * (chord.arc[i] + chord.arc[j]);
+        bestIndex = i + 1;
+        for (int k = i + 1; k < j; ++k)
+          if (std::abs(chord.arc[k] - middle) < std::abs(chord.arc[bestIndex] - middle)) bestIndex = k;
+      }
+    }
+    if (bestChord >= 0) insertChordPoint(mesh, chords, points, bestChord, bestIndex);
+  };
+
+  for (int patch = 0; patch < static_cast<int>(mesh.patches.size()); ++patch) {
+    if (!badPatch[patch]) continue;
+    const int level = ++state.level[patch];
+    state.retriangulated += 1;
+    if (level > kFallbackLevel + 1) {
+      // Phase 4: geometry still broken with every vertex a point: back to the input positions.
+      for (int p : check.badPoints) {
+        MeshPoint& point = points.points[p];
+        point.position = mesh.positions[point.vertex];
+        if (point.partner >= 0 && point.partner != p) {
+          points.points[point.partner].position = mesh.reflect(point.plane, point.position);
+        }
+      }
+      continue;
+    }
+    if (level > kFallbackLevel) {
+      // Phase 3: fall back to every vertex of the patch (its original triangles).
+      state.fullFallbacks += 1;
+      for (int v : flooded[patch]) addInterior(patch, v);
+      for (int c : chordsOf[patch]) {
+        for (int i = 1; i + 1 < static_cast<int>(chords.chords[c].path.size()); ++i) {
+          insertChordPoint(mesh, chords, points, c, i);
+        }
+      }
+      continue;
+    }
+    // Phase 2: split the broken cells at their farthest vertex (at least one point per patch).
+    std::vector<int> farthest(points.size(), -1);
+    int overall = -1;
+    for (int v : flooded[patch]) {
+      const int label = labels.label[v];
+      if (label >= 0 && label < static_cast<int>(badPoint.size()) && badPoint[label] &&
+          (farthest[label] < 0 || labels.distance[v] > labels.distance[farthest[label]])) {
+        farthest[label] = v;
+      }
+      if (overall < 0 || labels.distance[v] > labels.distance[overall]) overall = v;
+    }
+    int added = 0;
+    for (int label : check.badPoints) {
+      if (label < static_cast<int>(farthest.size()) && farthest[label] >= 0) {
+        addInterior(patch, farthest[label]);
+        added += 1;
+      }
+    }
+    if (added == 0 && overall >= 0) addInterior(patch, overall);
+    if (overall < 0 || level >= 3) splitLongestChordPiece(patch);
+  }
+  const int added = points.size() - before;
+  state.addedPoints += added;
+  return added;
+}
+
+}  // namespace symremesh

@@ -1,0 +1,222 @@
+// Flattening of a partition for the meshing stages (see patch_mesh.h). Phases: arrays and patches,
+// corner adjacency, vertex neighbourhoods, mirror maps (patch and vertex), component topology.
+#include "symremesh/remesh/patch_mesh.h"
+
+#include "symremesh/core/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+namespace symremesh {
+namespace {
+
+std::uint64_t edgeKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// Vertex at the mirror image of every vertex (or -1), by hashing quantised positions.
+std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane& plane,
+                                double tolerance) {
+  const double cell = 4.0 * tolerance;
+  auto key = [cell](const Vec3& p, int dx, int dy, int dz) {
+    const auto q = [cell](double x, int d) {
+      return static_cast<std::int64_t>(std::floor(x / cell)) + d;
+    };
+    const std::uint64_t h = static_cast<std::uint64_t>(q(p.x(), dx)) * 73856093ULL ^
+                            static_cast<std::uint64_t>(q(p.y(), dy)) * 19349663ULL ^
+                            static_cast<std::uint64_t>(q(p.z(), dz)) * 83492791ULL;
+    return h;
+  };
+  std::unordered_multimap<std::uint64_t, int> grid;
+  grid.reserve(positions.size() * 2);
+  for (int v = 0; v < static_cast<int>(positions.size()); ++v) grid.emplace(key(positions[v], 0, 0, 0), v);
+  std::vector<int> mirror(positions.size(), -1);
+  for (int v = 0; v < static_cast<int>(positions.size()); ++v) {
+    const Vec3 r = plane.reflectPoint(positions[v]);
+    double best = tolerance;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto range = grid.equal_range(key(r, dx, dy, dz));
+          for (auto it = range.first; it != range.second; ++it) {
+            const double d = (positions[it->second] - r).norm();
+            if (d <= best) {
+              if (d < best || mirror[v] < 0 || it->second < mirror[v]) mirror[v] = it->second;
+              best = d;
+            }
+          }
+        }
+  }
+  return mirror;
+}
+
+}  // namespace
+
+PatchMesh buildPatchMesh(const Partition& partition) {
+  PatchMesh pm;
+  const SurfaceMesh& mesh = partition.split.mesh;
+
+  // Phase 1: arrays (vertex and face order of the mesh's iterators).
+  std::vector<int> vertexIndex(mesh.num_vertices(), -1);
+  for (auto v : mesh.vertices()) {
+    vertexIndex[v.idx()] = pm.numVertices();
+    pm.positions.push_back(toVec3(mesh.point(v)));
+  }
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      if (k < 3) t[k] = vertexIndex[v.idx()];
+      ++k;
+    }
+    if (k != 3) throw ProcessingError("meshing needs a triangle mesh");
+    pm.triangles.push_back(t);
+  }
+  const int nv = pm.numVertices();
+  const int nf = pm.numFaces();
+  if (static_cast<int>(partition.faceProxy.size()) != nf ||
+      static_cast<int>(partition.faceTransform.size()) != nf) {
+    throw ProcessingError("partition labels (" + std::to_string(partition.faceProxy.size()) +
+                          ") do not match the split mesh (" + std::to_string(nf) + " faces)");
+  }
+  pm.planes = partition.planes;
+  pm.vertexOnPlane.assign(nv, -1);
+  if (partition.split.vertexOnPlane.size() == mesh.num_vertices()) {
+    for (auto v : mesh.vertices()) pm.vertexOnPlane[vertexIndex[v.idx()]] = partition.split.vertexOnPlane[v.idx()];
+  }
+  const BoundingBox box = boundingBox(pm.positions);
+  pm.diagonal = box.diagonal() > 0.0 ? box.diagonal() : 1.0;
+
+  // Phase 2: patches, one per (proxy, transform) pair present, in key order.
+  const int nt = partition.numTransforms();
+  std::map<long, int> patchOfKey;
+  for (int f = 0; f < nf; ++f) {
+    const int p = partition.faceProxy[f], t = partition.faceTransform[f];
+    if (p < 0 || p >= static_cast<int>(partition.proxies.size()) || t < 0 || t >= nt) {
+      throw ProcessingError("face " + std::to_string(f) + " has an invalid proxy or transform");
+    }
+    patchOfKey.emplace(static_cast<long>(p) * nt + t, 0);
+  }
+  for (auto& [key, index] : patchOfKey) {
+    index = static_cast<int>(pm.patches.size());
+    Patch patch;
+    patch.proxy = static_cast<int>(key / nt);
+    patch.transform = static_cast<int>(key % nt);
+    const Proxy& proxy = partition.proxies[patch.proxy];
+    patch.center = partition.transformPoint(patch.transform, proxy.center);
+    patch.normal = partition.transformVector(patch.transform, proxy.normal);
+    if (patch.normal.norm() > 0.0) patch.normal.normalize();
+    pm.patches.push_back(patch);
+  }
+  pm.facePatch.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    pm.facePatch[f] = patchOfKey.at(static_cast<long>(partition.faceProxy[f]) * nt + partition.faceTransform[f]);
+  }
+  // The mirror of (P, 0) in plane k is (P, k + 1) and back; other transforms have none.
+  for (Patch& patch : pm.patches) {
+    patch.mirror.assign(pm.planes.size(), -1);
+    for (int k = 0; k < static_cast<int>(pm.planes.size()); ++k) {
+      const int t = patch.transform == 0 ? k + 1 : (patch.transform == k + 1 ? 0 : -1);
+      if (t < 0) continue;
+      auto it = patchOfKey.find(static_cast<long>(patch.proxy) * nt + t);
+      if (it != patchOfKey.end()) patch.mirror[k] = it->second;
+    }
+  }
+
+  // Phase 3: corner adjacency through a directed-edge table.
+  std::unordered_map<std::uint64_t, int> directed;
+  directed.reserve(3 * static_cast<std::size_t>(nf));
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) directed.emplace(edgeKey(pm.triangles[f][k], pm.triangles[f][(k + 1) % 3]), f);
+  pm.oppositeFace.assign(nf, {-1, -1, -1});
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      auto it = directed.find(edgeKey(pm.triangles[f][(k + 1) % 3], pm.triangles[f][k]));
+      if (it != directed.end()) pm.oppositeFace[f][k] = it->second;
+    }
+
+  // Phase 4: vertex neighbourhoods (each undirected edge once per endpoint), sorted for determinism.
+  std::vector<std::vector<int>> adjacency(nv);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = pm.triangles[f][k], b = pm.triangles[f][(k + 1) % 3];
+      const int g = pm.oppositeFace[f][k];
+      if (g < 0 || f < g) {
+        adjacency[a].push_back(b);
+        adjacency[b].push_back(a);
+      }
+    }
+  pm.neighborStart.assign(nv + 1, 0);
+  for (int v = 0; v < nv; ++v) {
+    std::sort(adjacency[v].begin(), adjacency[v].end());
+    adjacency[v].erase(std::unique(adjacency[v].begin(), adjacency[v].end()), adjacency[v].end());
+    pm.neighborStart[v + 1] = pm.neighborStart[v] + static_cast<int>(adjacency[v].size());
+  }
+  pm.neighbors.reserve(pm.neighborStart[nv]);
+  for (int v = 0; v < nv; ++v)
+    for (int w : adjacency[v]) {
+      pm.neighbors.push_back(w);
+      pm.neighborLength.push_back((pm.positions[v] - pm.positions[w]).norm());
+    }
+
+  pm.vertexFaceStart.assign(nv + 1, 0);
+  for (const auto& t : pm.triangles)
+    for (int v : t) pm.vertexFaceStart[v + 1] += 1;
+  for (int v = 0; v < nv; ++v) pm.vertexFaceStart[v + 1] += pm.vertexFaceStart[v];
+  pm.vertexFaces.resize(pm.vertexFaceStart[nv]);
+  {
+    std::vector<int> fill(pm.vertexFaceStart.begin(), pm.vertexFaceStart.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int v : pm.triangles[f]) pm.vertexFaces[fill[v]++] = f;
+  }
+
+  // Phase 5: vertex mirror maps.
+  for (const Plane& plane : pm.planes) {
+    pm.vertexMirror.push_back(mirrorVertices(pm.positions, plane, kMirrorVertexTolerance * pm.diagonal));
+  }
+
+  // Phase 6: components and their Euler characteristic and border edges.
+  std::vector<int> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& t : pm.triangles) {
+    parent[findRoot(parent, t[1])] = findRoot(parent, t[0]);
+    parent[findRoot(parent, t[2])] = findRoot(parent, t[0]);
+  }
+  std::vector<int> componentOfRoot(nv, -1);
+  pm.vertexComponent.assign(nv, -1);
+  int components = 0;
+  for (int v = 0; v < nv; ++v) {
+    const int r = findRoot(parent, v);
+    if (componentOfRoot[r] < 0) componentOfRoot[r] = components++;
+    pm.vertexComponent[v] = componentOfRoot[r];
+  }
+  pm.componentEuler.assign(components, 0);
+  pm.componentBorderEdges.assign(components, 0);
+  for (int v = 0; v < nv; ++v) pm.componentEuler[pm.vertexComponent[v]] += 1;
+  for (int f = 0; f < nf; ++f) {
+    const int c = pm.vertexComponent[pm.triangles[f][0]];
+    pm.componentEuler[c] += 1;
+    for (int k = 0; k < 3; ++k) {
+      const int g = pm.oppositeFace[f][k];
+      if (g < 0) {
+        pm.componentEuler[c] -= 1;
+        pm.componentBorderEdges[c] += 1;
+      } else if (f < g) {
+        pm.componentEuler[c] -= 1;
+      }
+    }
+  }
+  return pm;
+}
+
+}  // namespace symremesh

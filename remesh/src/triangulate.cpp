@@ -1,0 +1,131 @@
+// Dijkstra dual triangulation. Paper §3.4 (flooding from anchor and secondary points, edges
+// weighted by length, adjacency of regions gives the triangles), CSAD04 §5; REFERENCE.md §3.
+// One global Dijkstra is the same as one flood per patch: a flooded vertex has all its faces in one
+// patch, so two flooded vertices of different patches are never adjacent.
+#include "symremesh/remesh/triangulate.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <queue>
+
+namespace symremesh {
+
+void symmetrizeLabels(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
+                      VertexLabels& labels) {
+  for (int k = 0; k < static_cast<int>(mesh.planes.size()); ++k) {
+    const std::vector<int>& mirror = mesh.vertexMirror[k];
+    for (int v = 0; v < mesh.numVertices(); ++v) {
+      const int m = mirror[v];
+      if (m < 0 || m == v || mirror[m] != v || points.pointOfVertex[v] >= 0 || points.pointOfVertex[m] >= 0) continue;
+      // The leading vertex: in the lower patch (flooded) or on the lower chord (chord vertices).
+      if (labels.flooded[v] != labels.flooded[m]) continue;
+      if (labels.flooded[v]) {
+        const int pv = mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]];
+        const int pm = mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[m]]];
+        if (mesh.patches[pv].mirror[k] != pm || pv > pm || (pv == pm && v > m)) continue;
+      } else {
+        const int cv = chords.chordOfVertex[v], cm = chords.chordOfVertex[m];
+        if (cv < 0 || cm < 0 || chords.chords[cv].partner != cm || chords.chords[cv].plane != k) continue;
+        if (cv > cm || (cv == cm && chords.indexOnChord[v] > chords.indexOnChord[m])) continue;
+      }
+      const int label = labels.label[v];
+      if (label < 0) continue;
+      const MeshPoint& point = points.points[label];
+      if (point.partner < 0 || point.plane != k) continue;
+      labels.label[m] = point.partner;
+      labels.distance[m] = labels.distance[v];
+    }
+  }
+}
+
+VertexLabels labelVertices(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points) {
+  const int nv = mesh.numVertices();
+  VertexLabels out;
+  out.label.assign(nv, -1);
+  out.distance.assign(nv, std::numeric_limits<double>::infinity());
+  out.flooded.assign(nv, 1);
+
+  // Phase 1: points label themselves.
+  for (int p = 0; p < points.size(); ++p) {
+    const int v = points.points[p].vertex;
+    out.label[v] = p;
+    out.distance[v] = 0.0;
+    out.flooded[v] = 0;
+  }
+  // Phase 2: chord vertices take the nearer point along the chord (ties: lower rank).
+  for (const Chord& chord : chords.chords) {
+    for (std::size_t s = 0; s + 1 < chord.pointIndices.size(); ++s) {
+      const int i = chord.pointIndices[s], j = chord.pointIndices[s + 1];
+      const int pi = points.pointOfVertex[chord.path[i]], pj = points.pointOfVertex[chord.path[j]];
+      for (int k = i + 1; k < j; ++k) {
+        const int v = chord.path[k];
+        const double di = chord.arc[k] - chord.arc[i], dj = chord.arc[j] - chord.arc[k];
+        const bool first = di < dj || (di == dj && points.rank(pi) <= points.rank(pj));
+        out.label[v] = first ? pi : pj;
+        out.distance[v] = first ? di : dj;
+        out.flooded[v] = 0;
+      }
+    }
+  }
+  // Phase 3: the flood into patch interiors from every fixed vertex.
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (int v = 0; v < nv; ++v)
+    if (!out.flooded[v] && out.label[v] >= 0) queue.push({out.distance[v], v});
+  std::vector<char> settled(nv, 0);
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (settled[u] || d > out.distance[u]) continue;
+    settled[u] = 1;
+    const int ru = points.rank(out.label[u]);
+    for (int i = mesh.neighborStart[u]; i < mesh.neighborStart[u + 1]; ++i) {
+      const int w = mesh.neighbors[i];
+      if (!out.flooded[w] || settled[w]) continue;
+      const double nd = d + mesh.neighborLength[i];
+      if (nd < out.distance[w] ||
+          (nd == out.distance[w] && ru < points.rank(out.label[w]))) {
+        out.distance[w] = nd;
+        out.label[w] = out.label[u];
+        queue.push({nd, w});
+      }
+    }
+  }
+  symmetrizeLabels(mesh, chords, points, out);
+  return out;
+}
+
+DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
+  // Phase 1: faces with three labels, keyed by their sorted labels.
+  struct Candidate {
+    std::array<int, 3> face;
+    int patch;
+    int orientation;  // +1: an even permutation of the sorted labels
+  };
+  std::map<std::array<int, 3>, std::vector<Candidate>> byKey;
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    const auto& t = mesh.triangles[f];
+    const std::array<int, 3> face{labels.label[t[0]], labels.label[t[1]], labels.label[t[2]]};
+    if (face[0] < 0 || face[1] < 0 || face[2] < 0) continue;
+    if (face[0] == face[1] || face[1] == face[2] || face[0] == face[2]) continue;
+    std::array<int, 3> key = face;
+    std::sort(key.begin(), key.end());
+    // Rotate so the smallest label leads; then (s, m, l) is even, (s, l, m) odd.
+    std::array<int, 3> rotated = face;
+    while (rotated[0] != key[0]) std::rotate(rotated.begin(), rotated.begin() + 1, rotated.end());
+    byKey[key].push_back({face, mesh.facePatch[f], rotated[1] == key[1] ? 1 : -1});
+  }
+  // Phase 2: drop bubbles (both orientations), keep one of each repeat, in mesh face order.
+  DualMesh out;
+  for (const auto& [key, candidates] : byKey) {
+    bool positive = false, negative = false;
+    for (const Candidate& c : candidates) (c.orientation > 0 ? positive : negative) = true;
+    if (positive && negative) continue;
+    out.faces.push_back(candidates.front().face);
+    out.facePatch.push_back(candidates.front().patch);
+  }
+  return out;
+}
+
+}  // namespace symremesh

@@ -1,0 +1,143 @@
+// extractMesh end to end on test partitions: validity at many proxy counts, on closed, open,
+// genus-one and multi-component inputs; exact mirror symmetry on planted symmetric cases; plain
+// versus symmetric mode on an asymmetric mesh; real meshes.
+#include "meshing_checks.h"
+#include "meshing_test_partition.h"
+#include "shapes.h"
+#include "test_paths.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/pipeline/mesh_io.h"
+#include "symremesh/pipeline/repair.h"
+#include "symremesh/remesh/meshing.h"
+
+#include <cstdlib>
+
+namespace symremesh::test {
+namespace {
+
+const Plane kPlaneX(Vec3::UnitX(), 0.0);
+
+bool underSanitizer() { return std::getenv("SYMREMESH_SANITIZE") != nullptr; }
+
+MeshingResult meshOf(const Partition& partition, const MeshingOptions& options = {}) {
+  return extractMesh(partition, options);
+}
+
+TEST(Meshing, SymmetricBlobIsValidAtEveryProxyCount) {
+  const IndexedMesh blob = symmetricBlob(3);
+  for (int proxies : {1, 2, 5, 12, 30, 80}) {
+    for (bool symmetric : {false, true}) {
+      SCOPED_TRACE(testing::Message() << proxies << " proxies, symmetric " << symmetric);
+      const MeshingResult r = meshOf(clusteredPartition(blob, proxies, symmetric ? std::optional<Plane>(kPlaneX) : std::nullopt));
+      EXPECT_TRUE(r.report.valid);
+      EXPECT_FALSE(r.report.fellBackToInput);
+      expectValidOutput(blob, r.mesh);
+    }
+  }
+}
+
+TEST(Meshing, OutputIsSmallerThanInput) {
+  const IndexedMesh blob = symmetricBlob(4);
+  const MeshingResult r = meshOf(clusteredPartition(blob, 30, kPlaneX));
+  EXPECT_LT(r.mesh.number_of_faces(), blob.numFaces() / 4);
+  EXPECT_GE(r.report.anchors, 3);
+}
+
+TEST(Meshing, PlantedSymmetricInputGivesExactlySymmetricOutput) {
+  const IndexedMesh blob = symmetricBlob(4);
+  for (int proxies : {10, 50}) {
+    SCOPED_TRACE(testing::Message() << proxies << " proxies");
+    const MeshingResult r = meshOf(clusteredPartition(blob, proxies, kPlaneX));
+    ASSERT_TRUE(r.report.valid);
+    const double diagonal = boundingBox(blob.positions).diagonal();
+    EXPECT_EQ(mirroredFaceFraction(r.mesh, kPlaneX, 1e-9 * diagonal), 1.0);
+    EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), kPlaneX, 20000, 3), 1e-4);
+    EXPECT_GT(r.report.mirroredAnchors, 0);
+  }
+}
+
+TEST(Meshing, RotatedSymmetricInputStaysSymmetric) {
+  const RigidMotion motion = randomRigidMotion(7, 0.5, 2.0);
+  const IndexedMesh blob = transformed(symmetricBlob(3), motion);
+  const Plane plane = motion.apply(kPlaneX);
+  const MeshingResult r = meshOf(clusteredPartition(blob, 20, plane));
+  ASSERT_TRUE(r.report.valid);
+  expectValidOutput(blob, r.mesh);
+  EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), plane, 20000, 3), 1e-4);
+}
+
+TEST(Meshing, TorusKeepsItsGenus) {
+  const IndexedMesh ring = torus(48, 16);
+  for (int proxies : {3, 8, 40}) {
+    SCOPED_TRACE(testing::Message() << proxies << " proxies");
+    const MeshingResult r = meshOf(clusteredPartition(ring, proxies, std::nullopt));
+    EXPECT_TRUE(r.report.valid);
+    expectValidOutput(ring, r.mesh);
+  }
+}
+
+TEST(Meshing, OpenGridKeepsItsBorder) {
+  const IndexedMesh grid = gridPatch(24);
+  for (int proxies : {1, 4, 16}) {
+    SCOPED_TRACE(testing::Message() << proxies << " proxies");
+    const MeshingResult r = meshOf(clusteredPartition(grid, proxies, std::nullopt));
+    EXPECT_TRUE(r.report.valid);
+    expectValidOutput(grid, r.mesh);
+  }
+}
+
+TEST(Meshing, EveryComponentSurvives) {
+  IndexedMesh second = icosphere(2);
+  for (Vec3& p : second.positions) p = 0.3 * p + Vec3(3.0, 0.0, 0.0);
+  const IndexedMesh both = combined(symmetricBlob(3), second);
+  const MeshingResult r = meshOf(clusteredPartition(both, 12, std::nullopt));
+  EXPECT_TRUE(r.report.valid);
+  expectValidOutput(both, r.mesh);
+}
+
+TEST(Meshing, AsymmetricMeshPlainVersusSymmetricMode) {
+  const IndexedMesh noisy = withNormalNoise(symmetricBlob(3), 0.003, 5);
+  const MeshingResult plain = meshOf(clusteredPartition(noisy, 20, std::nullopt));
+  const MeshingResult symmetric = meshOf(clusteredPartition(noisy, 20, kPlaneX));
+  EXPECT_TRUE(plain.report.valid);
+  EXPECT_TRUE(symmetric.report.valid);
+  expectValidOutput(noisy, plain.mesh);
+  expectValidOutput(noisy, symmetric.mesh);
+  EXPECT_EQ(plain.report.mirroredAnchors, 0);
+  EXPECT_GT(symmetric.report.mirroredAnchors, 0);
+  // Mirrored anchors are exact mirror images in symmetric mode only.
+  EXPECT_LT(symmetryError(toIndexedMesh(symmetric.mesh), kPlaneX, 20000, 3),
+            symmetryError(toIndexedMesh(plain.mesh), kPlaneX, 20000, 3));
+}
+
+TEST(Meshing, ReportsTimingsAndRejectsBadOptions) {
+  const MeshingResult r = meshOf(clusteredPartition(symmetricBlob(2), 6, kPlaneX));
+  EXPECT_FALSE(r.report.timings.empty());
+  MeshingOptions bad;
+  bad.chordError = 0.0;
+  EXPECT_THROW(bad.validate(), UsageError);
+  bad = MeshingOptions{};
+  bad.maxRepairRounds = -1;
+  EXPECT_THROW(bad.validate(), UsageError);
+}
+
+TEST(Meshing, RealMeshesAreValidAt30And200Proxies) {
+  std::vector<std::string> names = {"bunny-small.off", "max-planck-decimated.obj", "fandisk.obj"};
+  if (underSanitizer()) names.resize(1);
+  for (const std::string& name : names) {
+    SYMREMESH_REQUIRE_SHARED_MESH(path, name);
+    const RepairResult repaired = repairMesh(readMeshFile(path));
+    const IndexedMesh input = toIndexedMesh(repaired.mesh);
+    for (int proxies : {30, 200}) {
+      SCOPED_TRACE(testing::Message() << name << ", " << proxies << " proxies");
+      const MeshingResult r = meshOf(clusteredPartition(repaired.mesh, proxies, std::nullopt));
+      EXPECT_TRUE(r.report.valid);
+      EXPECT_FALSE(r.report.fellBackToInput);
+      expectValidOutput(input, r.mesh);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace symremesh::test
