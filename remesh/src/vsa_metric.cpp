@@ -65,20 +65,6 @@ VsaMetric::VsaMetric(const FaceGeometry& faces, const std::vector<Plane>& planes
     : faces_(faces), planes_(planes), alpha_(alpha),
       normalWeight_((1.0 - alpha) * faces.averageArea) {}
 
-Vec3 VsaMetric::centroid(int f, int t) const {
-  return t == 0 ? faces_.centroid[f] : planes_[t - 1].reflectPoint(faces_.centroid[f]);
-}
-
-Vec3 VsaMetric::normal(int f, int t) const {
-  return t == 0 ? faces_.normal[f] : planes_[t - 1].reflectVector(faces_.normal[f]);
-}
-
-double VsaMetric::error(int f, int t, const Proxy& proxy) const {
-  const double position = alpha_ > 0.0 ? (centroid(f, t) - proxy.center).squaredNorm() : 0.0;
-  const double orientation = (normal(f, t) - proxy.normal).squaredNorm();
-  return faces_.area[f] * (alpha_ * position + normalWeight_ * orientation);
-}
-
 ProxyMoments VsaMetric::moments(int f, int t) const {
   const double a = faces_.area[f];
   const Vec3 c = centroid(f, t) - faces_.origin;

@@ -33,7 +33,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 namespace symremesh {
 
@@ -70,7 +69,24 @@ struct QueueEntry {
     return transform > o.transform;
   }
 };
-using Queue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>>;
+// A binary min-heap on a vector that keeps its capacity from one flood to the next.
+class Queue {
+ public:
+  bool empty() const { return heap_.empty(); }
+  const QueueEntry& top() const { return heap_.front(); }
+  void push(const QueueEntry& e) {
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<QueueEntry>());
+  }
+  void pop() {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<QueueEntry>());
+    heap_.pop_back();
+  }
+  void clear() { heap_.clear(); }
+
+ private:
+  std::vector<QueueEntry> heap_;
+};
 
 // splitmix64: a portable deterministic generator for the seeding.
 std::uint64_t splitmix(std::uint64_t& state) {
@@ -110,6 +126,7 @@ struct VsaPartitioner::Impl {
   State best;
   std::vector<std::string> warnings;
   std::vector<StageTiming> timings;
+  Queue queue, fallback;  // the flood's queues (members only to keep their memory)
 
   int numTransforms() const { return part.numTransforms(); }
   int numProxies() const { return static_cast<int>(part.proxies.size()); }
@@ -229,7 +246,8 @@ struct VsaPartitioner::Impl {
     label.assign(n, -1);
     transform.assign(n, 0);
     std::vector<int> patchSize(static_cast<std::size_t>(numProxies()) * numT, 0);
-    Queue queue, fallback;
+    queue.clear();
+    fallback.clear();
 
     auto touchesPatch = [&](int f, int p, int t) {
       for (int g : neighbours[f])

@@ -56,10 +56,18 @@ class VsaMetric {
   int numTransforms() const { return 1 + static_cast<int>(planes_.size()); }
 
   // Face f's centroid / normal mapped by transform t.
-  Vec3 centroid(int f, int t) const;
-  Vec3 normal(int f, int t) const;
-  // E(f, P, t) as above.
-  double error(int f, int t, const Proxy& proxy) const;
+  Vec3 centroid(int f, int t) const {
+    return t == 0 ? faces_.centroid[f] : planes_[t - 1].reflectPoint(faces_.centroid[f]);
+  }
+  Vec3 normal(int f, int t) const {
+    return t == 0 ? faces_.normal[f] : planes_[t - 1].reflectVector(faces_.normal[f]);
+  }
+  // E(f, P, t) as above (inline: the flood calls it for every queue push).
+  double error(int f, int t, const Proxy& proxy) const {
+    const double position = alpha_ > 0.0 ? (centroid(f, t) - proxy.center).squaredNorm() : 0.0;
+    const double orientation = (normal(f, t) - proxy.normal).squaredNorm();
+    return faces_.area[f] * (alpha_ * position + normalWeight_ * orientation);
+  }
   // Moments of face f mapped by t.
   ProxyMoments moments(int f, int t) const;
   // Σ_f E(f, P, t_f) over the faces summarised by `m` (up to rounding in the moments).
