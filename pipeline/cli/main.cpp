@@ -10,12 +10,14 @@
 #include "symremesh/pipeline/demo_model.h"
 #include "symremesh/pipeline/evaluate.h"
 #include "symremesh/pipeline/mesh_io.h"
+#include "symremesh/pipeline/pictures.h"
 #include "symremesh/pipeline/planes_file.h"
 #include "symremesh/pipeline/report.h"
 #include "symremesh/pipeline/run.h"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -140,6 +142,9 @@ int main(int argc, char** argv) {
                      "input mesh (OBJ, PLY, OFF, STL); several files or folders run as a batch")->required();
   runCmd->add_option("-o,--output", run.output,
                      "output mesh (.ply, .obj, .off); in a batch a template such as out/{name}.ply")->required();
+  runCmd->add_option("--render", run.renderFolder,
+                     "write before/after pictures (input, plain vs symmetric proxies and results, symmetry deviation) into this folder")
+      ->check(CLI::ExistingDirectory);
   runCmd->add_option("--summary", summaryPath, "batch: summary JSON (default: summary.json beside the outputs)");
   runCmd->add_option("--jobs", concurrentFiles, "batch: files processed at the same time")
       ->check(CLI::Range(1, 64))->capture_default_str();
@@ -162,7 +167,32 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(100, 100000000))->capture_default_str();
   evalCmd->add_option("--seed", evalOptions.seed, "sampling seed")->capture_default_str();
   evalCmd->add_option("-o,--output", evalOut, "also write the JSON to this file");
+  std::string heatmapPath;
+  evalCmd->add_option("--heatmap", heatmapPath,
+                      "write the result as PLY with per-vertex symmetry deviation (first plane) and colours");
   evalCmd->add_flag("--force,-f", common.force, "overwrite an existing output file");
+
+  // --- render ---
+  RenderFilesOptions rend;
+  PlaneArgs rendPlanes;
+  std::string rendView = "iso", rendColor = "none";
+  double rendAzimuth = 1e9, rendElevation = 1e9;
+  CLI::App* rendCmd = app.add_subcommand("render", "render meshes side by side into a PNG (headless)");
+  rendCmd->add_option("meshes", rend.meshes, "meshes, one panel each")->required();
+  rendCmd->add_option("-o,--output", rend.output, "PNG file")->required();
+  rendCmd->add_option("--view", rendView, "front, side, top or iso")
+      ->check(CLI::IsMember({"front", "side", "top", "iso"}))->capture_default_str();
+  rendCmd->add_option("--azimuth", rendAzimuth, "camera azimuth in degrees (overrides --view)")->check(CLI::Range(-360.0, 360.0));
+  rendCmd->add_option("--elevation", rendElevation, "camera elevation in degrees")->check(CLI::Range(-90.0, 90.0));
+  rendCmd->add_option("--color", rendColor, "proxies (from a proxy map), symmetry (deviation heat map) or none")
+      ->check(CLI::IsMember({"proxies", "symmetry", "none"}))->capture_default_str();
+  rendCmd->add_option("--width", rend.render.view.width, "panel width in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  rendCmd->add_option("--height", rend.render.view.height, "panel height in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  rendCmd->add_option("--columns", rend.render.columns, "panels per row (0 = one row)")->check(CLI::Range(0, 64));
+  rendCmd->add_flag("--wireframe", rend.wireframe, "draw the triangle edges");
+  rendCmd->add_flag("--show-planes", rend.showPlanes, "draw the symmetry planes");
+  addPlaneOptions(rendCmd, rendPlanes, false);
+  rendCmd->add_flag("--force,-f", common.force, "overwrite an existing image");
 
   // --- generate ---
   std::string genModel, genOut;
@@ -229,14 +259,46 @@ int main(int argc, char** argv) {
     if (evalCmd->parsed()) {
       ThreadLimit limit(common.threads);
       if (!evalOut.empty()) checkOutputPath(evalOut, common.force);
+      if (!heatmapPath.empty()) {
+        checkOutputPath(heatmapPath, common.force);
+        if (meshFormatFromPath(heatmapPath) != MeshFormat::kPly) throw UsageError(heatmapPath + ": the heat map is written as PLY");
+      }
       const std::vector<SymmetryPlane> planes = collectPlanes(evalPlanes);
+      if (!heatmapPath.empty() && planes.empty()) throw UsageError("--heatmap needs a plane (--plane or --planes)");
       std::vector<Plane> plain;
       for (const auto& p : planes) plain.push_back(p.plane);
       const IndexedMesh a = readMeshFile(evalOriginal);
       const IndexedMesh b = readMeshFile(evalResult);
       const nlohmann::json j = toJson(evaluate(a, b, plain, evalOptions));
       if (!evalOut.empty()) writeTextFileAtomically(evalOut, j.dump(2) + "\n");
+      if (!heatmapPath.empty()) {
+        MeshAttributes heat;
+        heat.vertexValueName = "deviation";
+        heat.vertexValues = symmetryDeviation(b, plain.front(), boundingBox(a.positions).diagonal());
+        std::vector<float> sorted = heat.vertexValues;
+        const std::size_t k = static_cast<std::size_t>(0.95 * (sorted.size() - 1));
+        std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+        const double top = std::max(1e-7, static_cast<double>(sorted[k]));
+        for (float v : heat.vertexValues) heat.vertexColors.push_back(heatColor(v / top));
+        writeMeshFile(heatmapPath, b, heat);
+      }
       std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    if (rendCmd->parsed()) {
+      if (rendAzimuth == 1e9 && rendElevation == 1e9) {
+        const RenderView named = RenderView::named(rendView);
+        rend.render.view.azimuth = named.azimuth;
+        rend.render.view.elevation = named.elevation;
+      } else {
+        if (rendAzimuth != 1e9) rend.render.view.azimuth = rendAzimuth;
+        if (rendElevation != 1e9) rend.render.view.elevation = rendElevation;
+      }
+      rend.color = rendColor == "proxies" ? ColorMode::kProxies
+                   : rendColor == "symmetry" ? ColorMode::kSymmetry : ColorMode::kNone;
+      for (const auto& p : collectPlanes(rendPlanes)) rend.planes.push_back(p.plane);
+      rend.overwrite = common.force;
+      renderMeshFiles(rend);
       return 0;
     }
     if (gen->parsed()) {

@@ -24,11 +24,11 @@ double features(double lam, double beta, bool gash) {
   double h = 0.0;
   h += 0.22 * gauss2(lam, beta, 0.0, -0.08, 0.07, 0.22) * (beta < 0.2 ? 1.0 : std::exp(-20 * (beta - 0.2) * (beta - 0.2)));  // nose ridge
   h += 0.06 * gauss2(lam, beta, 0.0, -0.28, 0.09, 0.05);    // nose tip
-  h -= 0.09 * gauss2(a, beta, 0.33, 0.17, 0.12, 0.08);      // eye sockets
+  h -= 0.13 * gauss2(a, beta, 0.33, 0.17, 0.12, 0.08);      // eye sockets
   h += 0.03 * gauss2(a, beta, 0.33, 0.17, 0.05, 0.03);      // eyeballs
-  h += 0.05 * gauss2(a, beta, 0.28, 0.33, 0.22, 0.04);      // brow ridge
+  h += 0.07 * gauss2(a, beta, 0.28, 0.33, 0.22, 0.045);     // brow ridge
   h += 0.04 * gauss2(a, beta, 0.5, -0.18, 0.12, 0.12);      // cheekbones
-  h -= 0.035 * gauss2(lam, beta, 0.0, -0.46, 0.2, 0.018);   // mouth
+  h -= 0.05 * gauss2(lam, beta, 0.0, -0.46, 0.2, 0.02);     // mouth
   h += 0.025 * gauss2(lam, beta, 0.0, -0.42, 0.17, 0.025);  // upper lip
   h += 0.025 * gauss2(lam, beta, 0.0, -0.51, 0.15, 0.025);  // lower lip
   h += 0.07 * gauss2(lam, beta, 0.0, -0.72, 0.16, 0.08);    // chin
@@ -37,7 +37,7 @@ double features(double lam, double beta, bool gash) {
     // A slanted cut on the right side of the chin (x > 0).
     const double t = (beta + 0.72) * 0.8 + (lam - 0.2) * 0.6;
     const double across = (lam - 0.2) * 0.8 - (beta + 0.72) * 0.6;
-    h -= 0.045 * std::exp(-0.5 * (across / 0.012) * (across / 0.012)) * std::exp(-0.5 * (t / 0.07) * (t / 0.07));
+    h -= 0.06 * std::exp(-0.5 * (across / 0.015) * (across / 0.012)) * std::exp(-0.5 * (t / 0.07) * (t / 0.07));
   }
   return h;
 }

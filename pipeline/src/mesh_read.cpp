@@ -264,7 +264,7 @@ class BinaryCursor {
   const std::string& name_;
 };
 
-IndexedMesh readPly(std::string_view data, const std::string& name) {
+IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttributes* attributes) {
   // Header.
   if (data.substr(0, 3) != "ply") throw InputError(name + ": not a PLY file (missing 'ply' magic)");
   const std::size_t headerEnd = data.find("end_header");
@@ -328,7 +328,7 @@ IndexedMesh readPly(std::string_view data, const std::string& name) {
     const bool isVertex = e.name == "vertex";
     const bool isFace = e.name == "face";
     const bool isStrip = e.name == "tristrips";
-    int ix = -1, iy = -1, iz = -1, ilist = -1;
+    int ix = -1, iy = -1, iz = -1, ilist = -1, iid = -1, ired = -1, igreen = -1, iblue = -1;
     for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
       const auto& p = e.properties[i];
       if (isVertex && !p.isList && p.name == "x") ix = i;
@@ -336,6 +336,12 @@ IndexedMesh readPly(std::string_view data, const std::string& name) {
       if (isVertex && !p.isList && p.name == "z") iz = i;
       if ((isFace || isStrip) && p.isList &&
           (p.name == "vertex_indices" || p.name == "vertex_index")) ilist = i;
+      if (isFace && attributes && !p.isList) {
+        if (!attributes->faceIdName.empty() && p.name == attributes->faceIdName) iid = i;
+        if (p.name == "red") ired = i;
+        if (p.name == "green") igreen = i;
+        if (p.name == "blue") iblue = i;
+      }
     }
     if (isVertex && (ix < 0 || iy < 0 || iz < 0)) throw InputError(name + ": PLY vertex element lacks x, y or z");
     if ((isFace || isStrip) && ilist < 0) throw InputError(name + ": PLY " + e.name + " element lacks vertex_indices");
@@ -343,16 +349,28 @@ IndexedMesh readPly(std::string_view data, const std::string& name) {
       mesh.positions.reserve(e.count);
       haveVertices = true;
     }
+    const bool faceColors = ired >= 0 && igreen >= 0 && iblue >= 0;
+    const bool readFaceScalars = iid >= 0 || faceColors;
     for (std::size_t r = 0; r < e.count; ++r) {
       Vec3 p = Vec3::Zero();
+      const std::size_t firstTriangle = mesh.triangles.size();
+      double faceId = 0.0;
+      std::array<std::uint8_t, 3> color{0, 0, 0};
       for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
         const PlyProperty& prop = e.properties[i];
         if (!prop.isList) {
-          if (!ascii && !isVertex) {
+          if (!ascii && !isVertex && !readFaceScalars) {
             bin.skip(plySize(prop.type));
             continue;
           }
           const double v = readValue(prop.type);
+          if (isFace) {
+            if (i == iid) faceId = v;
+            if (i == ired) color[0] = static_cast<std::uint8_t>(v);
+            if (i == igreen) color[1] = static_cast<std::uint8_t>(v);
+            if (i == iblue) color[2] = static_cast<std::uint8_t>(v);
+            continue;
+          }
           if (i == ix) p.x() = v;
           else if (i == iy) p.y() = v;
           else if (i == iz) p.z() = v;
@@ -403,6 +421,12 @@ IndexedMesh readPly(std::string_view data, const std::string& name) {
         }
       }
       if (isVertex) mesh.positions.push_back(p);
+      if (isFace && attributes) {
+        for (std::size_t t = firstTriangle; t < mesh.triangles.size(); ++t) {
+          if (iid >= 0) attributes->faceIds.push_back(static_cast<int>(faceId));
+          if (faceColors) attributes->faceColors.push_back(color);
+        }
+      }
     }
   }
   return mesh;
@@ -515,6 +539,14 @@ MeshFormat meshFormatFromPath(const std::string& path) {
 }
 
 IndexedMesh readMeshFile(const std::string& path) {
+  MeshAttributes ignored;
+  return readMeshFile(path, ignored);
+}
+
+IndexedMesh readMeshFile(const std::string& path, MeshAttributes& attributes) {
+  const std::string wantedId = attributes.faceIdName;
+  attributes = MeshAttributes{};
+  attributes.faceIdName = wantedId;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
@@ -533,7 +565,7 @@ IndexedMesh readMeshFile(const std::string& path) {
   IndexedMesh mesh;
   switch (format) {
     case MeshFormat::kObj: mesh = readObj(data, path); break;
-    case MeshFormat::kPly: mesh = readPly(data, path); break;
+    case MeshFormat::kPly: mesh = readPly(data, path, &attributes); break;
     case MeshFormat::kOff: mesh = readOff(data, path); break;
     case MeshFormat::kStl: mesh = readStl(data, path); break;
   }
@@ -544,6 +576,8 @@ IndexedMesh readMeshFile(const std::string& path) {
       throw InputError(path + ": vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
     }
   }
+  if (attributes.faceIds.size() != mesh.numFaces()) attributes.faceIds.clear();
+  if (attributes.faceColors.size() != mesh.numFaces()) attributes.faceColors.clear();
   if (mesh.triangles.empty()) {
     if (mesh.positions.empty()) throw InputError(path + ": no vertices and no faces");
     throw InputError(path + ": no faces (" + std::to_string(mesh.positions.size()) +

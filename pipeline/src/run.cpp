@@ -6,6 +6,7 @@
 #include "symremesh/core/surface_mesh.h"
 #include "symremesh/pipeline/atomic_file.h"
 #include "symremesh/pipeline/mesh_io.h"
+#include "symremesh/pipeline/pictures.h"
 #include "symremesh/pipeline/planes_file.h"
 #include "symremesh/pipeline/report.h"
 
@@ -36,6 +37,10 @@ void checkOutputs(const RunOptions& o) {
   }
   for (const std::string* p : {&o.planesOut, &o.reportPath, &o.proxyMap, &o.transformDump})
     if (!p->empty()) outputs.push_back(*p);
+  if (!o.renderFolder.empty()) {
+    for (const char* name : {"input.png", "proxies.png", "result.png", "symmetry.png"})
+      outputs.push_back((std::filesystem::path(o.renderFolder) / name).string());
+  }
   if (!o.proxyMap.empty() && meshFormatFromPath(o.proxyMap) != MeshFormat::kPly) {
     throw UsageError(o.proxyMap + ": the proxy map is written as PLY (use a .ply name)");
   }
@@ -253,6 +258,21 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
     reportProgress(progress, "evaluate", 0.0);
     report["evaluate"] = toJson(evaluate(input, output, plainPlanes(planes), o.evaluation));
     timings.push_back({"evaluate", secondsSince(t0)});
+  }
+
+  // Pictures: plain VSA at twice the proxies beside the symmetric result (paper Figure 1).
+  std::vector<std::string> pictures;
+  if (o.remesh && !o.renderFolder.empty()) {
+    t0 = Clock::now();
+    reportProgress(progress, "pictures", 0.0);
+    RemeshOptions plainOptions = o.remeshOptions;
+    plainOptions.partition.proxies = 2 * static_cast<int>(remeshed.partition.partition.proxies.size());
+    const RemeshResult plain = remeshSurface(repaired.mesh, {}, plainOptions, {});
+    RenderOptions view;
+    view.view = RenderView::named("front");
+    pictures = writeRunPictures(o.renderFolder, input, plainPlanes(planes), remeshed, plain, o.overwrite, view);
+    report["pictures"] = pictures;
+    timings.push_back({"pictures", secondsSince(t0)});
   }
 
   // Write (each atomically; only now that everything has succeeded).

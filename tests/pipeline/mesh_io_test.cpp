@@ -180,6 +180,11 @@ TEST_F(MeshIo, WritesPlyAttributes) {
   a.vertexValues.assign(mesh.numVertices(), 0.5f);
   writeMeshFile(path("attr.ply"), mesh, a);
   expectSameMesh(mesh, readMeshFile(path("attr.ply")), 0.0);  // extra properties skipped
+  MeshAttributes back;
+  back.faceIdName = "proxy";
+  expectSameMesh(mesh, readMeshFile(path("attr.ply"), back), 0.0);
+  EXPECT_EQ(back.faceIds, a.faceIds);
+  EXPECT_EQ(back.faceColors, a.faceColors);
 }
 
 TEST_F(MeshIo, ReadsSharedMeshes) {

@@ -12,7 +12,7 @@ namespace symremesh {
 
 struct DemoModelOptions {
   int faces = 50000;           // approximate face count (1,000 ... 2,000,000)
-  double noise = 0.0004;       // normal noise, standard deviation as a fraction of the diagonal
+  double noise = 0.0003;       // normal noise, standard deviation as a fraction of the diagonal
   double jitter = 0.3;         // tessellation jitter, fraction of a grid step (breaks symmetry of
                                // the triangles, not of the shape)
   bool holes = true;           // cut three small holes (scanner occlusions)

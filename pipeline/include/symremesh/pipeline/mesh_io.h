@@ -32,6 +32,12 @@ struct MeshAttributes {
   std::vector<std::array<std::uint8_t, 3>> vertexColors;  // one per vertex, or empty
 };
 
+// As readMeshFile(path), and fills from a PLY file the per-face integer property
+// `attributes.faceIdName` (when set and present, e.g. "proxy" of a proxy map) and per-face
+// red/green/blue colours (when present); the other fields are cleared. Polygons fanned into several
+// triangles repeat their attributes.
+IndexedMesh readMeshFile(const std::string& path, MeshAttributes& attributes);
+
 // Writes `mesh` in the format given by the extension (.obj, .ply binary, .off) atomically: to a
 // temporary file in the same folder, then renamed over `path`. Throws OutputError (nothing is
 // created or changed) when the folder is missing or not writable; UsageError for .stl or an

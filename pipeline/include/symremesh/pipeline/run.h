@@ -38,6 +38,8 @@ struct RunOptions {
   std::string reportPath;       // run report JSON ("" = none)
   std::string proxyMap;         // proxy map PLY ("" = none)
   std::string transformDump;    // symmetry transform dump ("" = none; detect only)
+  std::string renderFolder;     // before/after pictures ("" = none); costs one extra plain-VSA
+                                // remesh at twice the proxy count (the paper's comparison)
   bool overwrite = false;       // replace existing output files (--force)
   bool remesh = true;           // false: detect only
   bool evaluate = true;         // evaluate the result against the input (in the report)
