@@ -217,6 +217,9 @@ int main(int argc, char** argv) {
     return static_cast<int>(ExitCode::kUsage);
   }
 
+  // The coarse level of the detection search never exceeds the requested grid.
+  for (DetectOptions* d : {&det.detect, &run.detect}) d->coarseGridSize = std::min(d->coarseGridSize, d->gridSize);
+
   try {
     if (detect->parsed()) {
       det.overwrite = common.force;

@@ -149,3 +149,67 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_LT(j["rmsd"].get<double>(), 1e-12);
   EXPECT_EQ(j["symmetry_error"].size(), 1u);
 }
+
+TEST_F(Cli, BatchProcessesAFolderAndSkipsFailures) {
+  fs::create_directories(path("in"));
+  fs::create_directories(path("out"));
+  ASSERT_EQ(run("generate mask --faces 3000 -o " + path("in/a.ply")).code, 0);
+  ASSERT_EQ(run("generate mask --faces 2000 --seed 3 -o " + path("in/b.obj")).code, 0);
+  write("in/broken.off", "OFF\n3 1 0\n0 0 0\n");
+  // Without {name} several inputs cannot share one output.
+  EXPECT_EQ(run("run " + path("in") + " -o " + path("out/x.ply") + " --plane 1,0,0,0").code, 2);
+  const Outcome o = run("run " + path("in") + " -o " + path("out/{name}-low.ply") +
+                        " --proxies 12 --iterations 5 --plane 1,0,0,0");
+  EXPECT_EQ(o.code, 1) << o.err;  // one file failed
+  EXPECT_TRUE(fs::exists(path("out/a-low.ply")));
+  EXPECT_TRUE(fs::exists(path("out/b-low.ply")));
+  EXPECT_FALSE(fs::exists(path("out/broken-low.ply")));
+  EXPECT_TRUE(fs::exists(path("out/a.report.json")));
+  const auto summary = nlohmann::json::parse(slurp(path("out/summary.json")));
+  EXPECT_EQ(summary["succeeded"].get<int>(), 2);
+  EXPECT_EQ(summary["failed"].get<int>(), 1);
+  EXPECT_NE(o.err.find("broken.off"), std::string::npos);
+}
+
+TEST_F(Cli, FaceAndErrorTargets) {
+  ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.ply")).code, 0);
+  const Outcome f = run("run " + path("m.ply") + " -o " + path("f.ply") + " --faces 300 --iterations 5" +
+                        " --plane 1,0,0,0 --report " + path("f.json"));
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto rf = nlohmann::json::parse(slurp(path("f.json")));
+  EXPECT_EQ(rf["target"]["kind"], "faces");
+  EXPECT_GE(rf["target"]["steps"].size(), 1u);
+  EXPECT_GT(rf["output"]["faces"].get<long>(), 0);
+  const Outcome e = run("run " + path("m.ply") + " -o " + path("e.ply") + " --error 0.01 --iterations 5" +
+                        " --plane 1,0,0,0 --report " + path("e.json"));
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto re = nlohmann::json::parse(slurp(path("e.json")));
+  EXPECT_EQ(re["target"]["kind"], "error");
+  EXPECT_EQ(run("run " + path("m.ply") + " -o " + path("g.ply") + " --faces 300 --proxies 20").code, 2);
+}
+
+TEST_F(Cli, RenderAndHeatmapWritePicturesWeCanReadBack) {
+  ASSERT_EQ(run("generate mask --faces 3000 -o " + path("m.ply")).code, 0);
+  const Outcome r = run("run " + path("m.ply") + " -o " + path("r.ply") + " --proxies 10 --iterations 3" +
+                        " --plane 1,0,0,0 --proxy-map " + path("pm.ply"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(run("render " + path("pm.ply") + " " + path("r.ply") + " -o " + path("a.png") +
+                " --color none --width 64 --height 48 --wireframe").code, 0);
+  const std::string png = slurp(path("a.png"));
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // IHDR: width and height, big endian, at bytes 16..23: two panels side by side.
+  auto be32 = [&png](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 128u);
+  EXPECT_EQ(be32(20), 48u);
+  EXPECT_EQ(run("render " + path("pm.ply") + " -o " + path("b.png") + " --color proxies --width 32 --height 32").code, 0);
+  EXPECT_EQ(run("render " + path("m.ply") + " -o " + path("c.png") + " --color proxies").code, 3);  // no proxy ids
+  EXPECT_EQ(run("render " + path("m.ply") + " -o " + path("d.png") + " --color symmetry").code, 2);  // no plane
+  EXPECT_EQ(run("render " + path("m.ply") + " -o " + path("d.jpg")).code, 2);
+  ASSERT_EQ(run("evaluate " + path("m.ply") + " " + path("r.ply") + " --plane 1,0,0,0 --samples 1000 --heatmap " +
+                path("heat.ply")).code, 0);
+  EXPECT_NE(slurp(path("heat.ply")).find("property float deviation"), std::string::npos);
+}
