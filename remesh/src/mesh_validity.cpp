@@ -174,15 +174,33 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   for (const auto& [key, faces] : undirected) {
     euler[mesh.vertexComponent[points.points[static_cast<int>(key >> 32)].vertex]] -= 1;
   }
-  std::vector<char> badComponent(nc, 0);
+  // Local defects say where to repair; a topology mismatch without them marks the smaller pieces
+  // (or, when there is one piece, the whole component).
+  bool localDefects = !badPatches.empty();
+  for (int f = 0; f < nf && !localDefects; ++f) localDefects = badFace[f] != 0;
+  std::vector<int> pieceFaces(points.size(), 0);
+  for (const auto& t : dual.faces) pieceFaces[findRoot(parent, t[0])] += 1;
+  std::vector<int> largestPiece(nc, -1);
+  for (int c = 0; c < nc; ++c)
+    for (int root : pieces[c])
+      if (largestPiece[c] < 0 || pieceFaces[root] > pieceFaces[largestPiece[c]]) largestPiece[c] = root;
+  std::vector<char> wholeComponent(nc, 0);
   for (int c = 0; c < nc; ++c) {
-    if (pieces[c].size() != 1 || euler[c] != mesh.componentEuler[c]) {
-      check.topologyMismatches += 1;
-      badComponent[c] = 1;
+    if (pieces[c].size() == 1 && euler[c] == mesh.componentEuler[c]) continue;
+    check.topologyMismatches += 1;
+    if (pieces[c].size() > 1) {
+      for (int f = 0; f < nf; ++f) {
+        const int root = findRoot(parent, dual.faces[f][0]);
+        if (mesh.vertexComponent[points.points[dual.faces[f][0]].vertex] == c && root != largestPiece[c]) {
+          badFace[f] = 1;
+        }
+      }
+    } else if (pieces[c].empty() || !localDefects) {
+      wholeComponent[c] = 1;
     }
   }
   for (int f = 0; f < mesh.numFaces(); ++f) {
-    if (badComponent[mesh.vertexComponent[mesh.triangles[f][0]]]) badPatches.insert(mesh.facePatch[f]);
+    if (wholeComponent[mesh.vertexComponent[mesh.triangles[f][0]]]) badPatches.insert(mesh.facePatch[f]);
   }
 
   // Phase 5: self-intersections, once the mesh is combinatorially sound.
@@ -199,7 +217,13 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
       std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
       CGAL::Polygon_mesh_processing::self_intersections(out, std::back_inserter(pairs));
       check.selfIntersections = static_cast<int>(pairs.size());
-      for (const auto& [f, g] : pairs) badFace[f.idx()] = badFace[g.idx()] = 1;
+      std::set<int> crossing;
+      for (const auto& [f, g] : pairs) {
+        badFace[f.idx()] = badFace[g.idx()] = 1;
+        for (int v : dual.faces[f.idx()]) crossing.insert(v);
+        for (int v : dual.faces[g.idx()]) crossing.insert(v);
+      }
+      check.intersectingPoints.assign(crossing.begin(), crossing.end());
     } else {
       check.nonManifoldEdges += 1;  // refused by the half-edge structure
       std::fill(badFace.begin(), badFace.end(), 1);
@@ -214,6 +238,10 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   check.badPatches.assign(badPatches.begin(), badPatches.end());
   check.badPoints.assign(badPoints.begin(), badPoints.end());
   return check;
+}
+
+bool selfIntersects(const SurfaceMesh& mesh) {
+  return CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
 }
 
 int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, DualMesh& dual) {
@@ -372,8 +400,27 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     if (bestChord >= 0) insertChordPoint(mesh, chords, points, bestChord, bestIndex);
   };
 
+  // Phase 1b: points of intersecting faces go back onto the surface first (their mesh vertex);
+  // patches where that happened are checked again before they are refined.
+  std::vector<char> moved(mesh.patches.size(), 0);
+  for (int p : check.intersectingPoints) {
+    MeshPoint& point = points.points[p];
+    if (point.atVertex) continue;
+    point.atVertex = true;
+    point.position = mesh.positions[point.vertex];
+    state.revertedPoints += 1;
+    if (point.partner >= 0 && point.partner != p) {
+      MeshPoint& image = points.points[point.partner];
+      image.atVertex = true;
+      image.position = mesh.reflect(point.plane, point.position);
+    }
+    for (int i = mesh.vertexFaceStart[point.vertex]; i < mesh.vertexFaceStart[point.vertex + 1]; ++i) {
+      moved[mesh.facePatch[mesh.vertexFaces[i]]] = 1;
+    }
+  }
+
   for (int patch = 0; patch < static_cast<int>(mesh.patches.size()); ++patch) {
-    if (!badPatch[patch]) continue;
+    if (!badPatch[patch] || moved[patch]) continue;
     const int level = ++state.level[patch];
     state.retriangulated += 1;
     if (level > kFallbackLevel + 1) {
@@ -381,8 +428,10 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       for (int p : check.badPoints) {
         MeshPoint& point = points.points[p];
         point.position = mesh.positions[point.vertex];
+        point.atVertex = true;
         if (point.partner >= 0 && point.partner != p) {
           points.points[point.partner].position = mesh.reflect(point.plane, point.position);
+          points.points[point.partner].atVertex = true;
         }
       }
       continue;
@@ -421,7 +470,7 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
   }
   const int added = points.size() - before;
   state.addedPoints += added;
-  return added;
+  return added + static_cast<int>(std::count(moved.begin(), moved.end(), 1));
 }
 
 }  // namespace symremesh

@@ -79,29 +79,43 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   clock.lap("meshing: anchors and chords");
   reportProgress(progress, "meshing", 0.3);
 
-  // Phase 3: dual triangulation, flips, check; repair locally until valid.
+  // Phase 3: dual triangulation, flips, check; repair locally until valid. Self-intersections
+  // that persist are excused once the input itself turns out to self-intersect.
   RepairState repair;
   DualMesh dual;
+  bool checkIntersections = options.checkSelfIntersections;
+  bool inputChecked = false;
   for (int round = 0;; ++round) {
     mirrorPartners(mesh, points);
     const VertexLabels labels = labelVertices(mesh, chords, points);
     dual = dualTriangles(mesh, labels);
     if (options.flipEdges) report.flips += flipEdgesPerPatch(mesh, points, dual);
     report.collapses += collapseDegenerateFaces(mesh, points, dual);
-    ValidityCheck check = checkDualMesh(mesh, chords, points, dual, options.checkSelfIntersections);
+    ValidityCheck check = checkDualMesh(mesh, chords, points, dual, checkIntersections);
     report.repairRounds = round;
     if (check.valid()) {
       report.valid = true;
       break;
     }
-    if (round == 0) report.notes.push_back("dual triangulation needed repair: " + check.summary());
-    if (round >= options.maxRepairRounds) {
+    if (round == 0) {
+      report.notes.push_back("dual triangulation needed repair: " + check.summary());
+    }
+    if (check.selfIntersections > 0 && round >= 2 && !inputChecked) {
+      inputChecked = true;
+      report.inputSelfIntersects = selfIntersects(partition.split.mesh);
+    }
+    if (check.selfIntersections > 0 && report.inputSelfIntersects) {
+      report.notes.push_back("the input self-intersects: self-intersections of the output are not repaired");
+      checkIntersections = false;
+      continue;
+    }
+    if (round >= options.maxRepairRounds ||
+        repairAtDefects(mesh, labels, check, chords, points, repair) == 0) {
       report.notes.push_back("repair did not converge (" + check.summary() +
                              "): the output is the input mesh");
       report.fellBackToInput = true;
       break;
     }
-    repairAtDefects(mesh, labels, check, chords, points, repair);
     reportProgress(progress, "meshing", 0.3 + 0.6 * round / (options.maxRepairRounds + 1.0));
   }
   report.repairsAddedPoints = repair.addedPoints;

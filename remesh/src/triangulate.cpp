@@ -60,6 +60,7 @@ VertexLabels labelVertices(const PatchMesh& mesh, const ChordSet& chords, const 
       const int pi = points.pointOfVertex[chord.path[i]], pj = points.pointOfVertex[chord.path[j]];
       for (int k = i + 1; k < j; ++k) {
         const int v = chord.path[k];
+        if (points.pointOfVertex[v] >= 0) continue;
         const double di = chord.arc[k] - chord.arc[i], dj = chord.arc[j] - chord.arc[k];
         const bool first = di < dj || (di == dj && points.rank(pi) <= points.rank(pj));
         out.label[v] = first ? pi : pj;

@@ -15,5 +15,7 @@ symremesh_add_test(remesh_partition_tests
 symremesh_add_test(remesh_meshing_tests
   SOURCES
     meshing_test_partition.cpp
+    anchors_test.cpp
+    triangulate_test.cpp
     meshing_test.cpp
   LIBS symremesh_remesh symremesh_pipeline)

@@ -21,6 +21,7 @@ struct MeshPoint {
   PointKind kind = PointKind::kAnchor;
   int partner = -1;  // the corresponding point (may be itself: on the plane), or -1
   int plane = -1;    // the plane that maps it onto its partner
+  bool atVertex = false;  // moved back onto its mesh vertex by the repair
 };
 
 struct MeshPoints {

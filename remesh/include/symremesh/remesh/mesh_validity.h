@@ -27,6 +27,7 @@ struct ValidityCheck {
   int selfIntersections = 0;   // intersecting face pairs
   std::vector<int> badPatches; // sorted, unique
   std::vector<int> badPoints;  // sorted, unique
+  std::vector<int> intersectingPoints;  // points of intersecting faces, sorted
 
   bool valid() const {
     return nonManifoldEdges == 0 && nonManifoldVertices == 0 && wrongBorderEdges == 0 &&
@@ -45,15 +46,22 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
 // number of collapses.
 int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, DualMesh& dual);
 
+// Whether a mesh has intersecting faces (CGAL PMP); used to excuse an output whose input already
+// self-intersects.
+bool selfIntersects(const SurfaceMesh& mesh);
+
 // Per-patch repair state: how often each patch broke.
 struct RepairState {
   std::vector<int> level;        // per patch
   int addedPoints = 0;
   int retriangulated = 0;        // patch repairs performed
   int fullFallbacks = 0;         // patches replaced by all their vertices
+  int revertedPoints = 0;        // points of intersecting faces moved back to their mesh vertex
 };
 
-// Adds points in the broken patches of `check` (and their mirrors); returns the points added.
+// Repairs the defects of `check`: points of intersecting faces first go back to their mesh vertex;
+// broken patches where nothing moved get points (and their mirrors). Returns the number of
+// changes (0: nothing left to try).
 int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const ValidityCheck& check,
                     ChordSet& chords, MeshPoints& points, RepairState& state);
 

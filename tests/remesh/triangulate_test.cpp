@@ -1,0 +1,121 @@
+// The Dijkstra dual, flips and the validity checks and repair, stage by stage.
+#include "meshing_test_partition.h"
+#include "shapes.h"
+
+#include "symremesh/remesh/edge_flips.h"
+#include "symremesh/remesh/mesh_validity.h"
+#include "symremesh/remesh/triangulate.h"
+
+#include <gtest/gtest.h>
+
+namespace symremesh::test {
+namespace {
+
+const Plane kPlaneX(Vec3::UnitX(), 0.0);
+
+struct Stages {
+  PatchMesh mesh;
+  ChordSet chords;
+  MeshPoints points;
+};
+
+Stages pointsOf(const Partition& partition) {
+  Stages s;
+  s.mesh = buildPatchMesh(partition);
+  std::vector<char> isAnchor = findAnchorVertices(s.mesh, true);
+  s.chords = traceChords(s.mesh, isAnchor);
+  s.points = placeAnchors(s.mesh, isAnchor, 0.05);
+  matchChords(s.mesh, s.points, s.chords);
+  placeSecondaryPoints(s.mesh, 0.2, true, s.chords, s.points);
+  mirrorPartners(s.mesh, s.points);
+  return s;
+}
+
+TEST(Triangulate, LabelsStayInsideTheirPatch) {
+  const Stages s = pointsOf(clusteredPartition(symmetricBlob(3), 10, std::nullopt));
+  const VertexLabels labels = labelVertices(s.mesh, s.chords, s.points);
+  for (int v = 0; v < s.mesh.numVertices(); ++v) {
+    ASSERT_GE(labels.label[v], 0) << v;
+    if (!labels.flooded[v]) continue;
+    // A flooded vertex lies inside one patch; its point is on that patch's boundary.
+    const int patch = s.mesh.facePatch[s.mesh.vertexFaces[s.mesh.vertexFaceStart[v]]];
+    const std::vector<int> around = incidentPatches(s.mesh, s.points.points[labels.label[v]].vertex);
+    EXPECT_TRUE(std::find(around.begin(), around.end(), patch) != around.end()) << v;
+    EXPECT_GT(labels.distance[v], 0.0);
+  }
+}
+
+TEST(Triangulate, MirroredPatchesGetMirroredCells) {
+  const Stages s = pointsOf(clusteredPartition(symmetricBlob(3), 10, kPlaneX));
+  const VertexLabels labels = labelVertices(s.mesh, s.chords, s.points);
+  for (int v = 0; v < s.mesh.numVertices(); ++v) {
+    const int m = s.mesh.vertexMirror[0][v];
+    ASSERT_GE(m, 0);
+    EXPECT_EQ(labels.label[m], s.points.points[labels.label[v]].partner) << v;
+  }
+}
+
+TEST(Triangulate, DualOfAllVerticesIsTheInput) {
+  const Partition partition = clusteredPartition(symmetricBlob(2), 6, std::nullopt);
+  Stages s = pointsOf(partition);
+  for (int v = 0; v < s.mesh.numVertices(); ++v) {
+    if (s.points.pointOfVertex[v] < 0) s.points.add(v, s.mesh.positions[v], PointKind::kInterior);
+  }
+  const DualMesh dual = dualTriangles(s.mesh, labelVertices(s.mesh, s.chords, s.points));
+  EXPECT_EQ(static_cast<int>(dual.faces.size()), s.mesh.numFaces());
+}
+
+TEST(Validity, DetectsBrokenDualsAndAcceptsTheInput) {
+  Stages s = pointsOf(clusteredPartition(symmetricBlob(2), 6, std::nullopt));
+  for (int v = 0; v < s.mesh.numVertices(); ++v) {
+    if (s.points.pointOfVertex[v] < 0) s.points.add(v, s.mesh.positions[v], PointKind::kInterior);
+  }
+  DualMesh dual = dualTriangles(s.mesh, labelVertices(s.mesh, s.chords, s.points));
+  EXPECT_TRUE(checkDualMesh(s.mesh, s.chords, s.points, dual).valid());
+
+  DualMesh missing = dual;  // a hole
+  missing.faces.pop_back();
+  missing.facePatch.pop_back();
+  const ValidityCheck hole = checkDualMesh(s.mesh, s.chords, s.points, missing);
+  EXPECT_FALSE(hole.valid());
+  EXPECT_GT(hole.wrongBorderEdges, 0);
+  EXPECT_FALSE(hole.badPatches.empty());
+
+  DualMesh twice = dual;  // a repeated face
+  twice.faces.push_back(dual.faces.front());
+  twice.facePatch.push_back(dual.facePatch.front());
+  EXPECT_GT(checkDualMesh(s.mesh, s.chords, s.points, twice).nonManifoldEdges, 0);
+
+  DualMesh flat = dual;  // a degenerate face
+  const auto t = flat.faces.front();
+  s.points.points[t[2]].position = 0.5 * (s.points.points[t[0]].position + s.points.points[t[1]].position);
+  EXPECT_GT(checkDualMesh(s.mesh, s.chords, s.points, flat).degenerateFaces, 0);
+}
+
+TEST(Validity, RepairAddsPointsInBrokenPatches) {
+  Stages s = pointsOf(clusteredPartition(symmetricBlob(3), 1, std::nullopt));
+  const VertexLabels labels = labelVertices(s.mesh, s.chords, s.points);
+  const DualMesh dual = dualTriangles(s.mesh, labels);
+  const ValidityCheck check = checkDualMesh(s.mesh, s.chords, s.points, dual);
+  ASSERT_FALSE(check.valid());  // one patch, no boundary: nothing to triangulate
+  RepairState state;
+  const int before = s.points.size();
+  EXPECT_GT(repairAtDefects(s.mesh, labels, check, s.chords, s.points, state), 0);
+  EXPECT_GT(s.points.size(), before);
+}
+
+TEST(EdgeFlips, FlipsKeepFaceCountAndPatches) {
+  Stages s = pointsOf(clusteredPartition(symmetricBlob(3), 12, kPlaneX));
+  DualMesh dual = dualTriangles(s.mesh, labelVertices(s.mesh, s.chords, s.points));
+  const DualMesh before = dual;
+  flipEdgesPerPatch(s.mesh, s.points, dual);
+  ASSERT_EQ(dual.faces.size(), before.faces.size());
+  std::map<int, int> facesPerPatch, facesPerPatchBefore;
+  for (int p : dual.facePatch) facesPerPatch[p] += 1;
+  for (int p : before.facePatch) facesPerPatchBefore[p] += 1;
+  EXPECT_EQ(facesPerPatch, facesPerPatchBefore);
+  EXPECT_TRUE(checkDualMesh(s.mesh, s.chords, s.points, dual).valid());
+}
+
+}  // namespace
+}  // namespace symremesh::test
