@@ -43,8 +43,7 @@ struct PlaneArgs {
 };
 
 void addPlaneOptions(CLI::App* cmd, PlaneArgs& p, bool allowNoSymmetry) {
-  cmd->add_option("--planes", p.planesFile, "planes file (JSON, see docs/planes-file.md)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--planes", p.planesFile, "planes file (JSON, see docs/planes-file.md)");
   cmd->add_option("--plane", p.planeStrings, "a symmetry plane nx,ny,nz,d (n.x = d); repeatable");
   if (allowNoSymmetry) cmd->add_flag("--no-symmetry", p.noSymmetry, "plain VSA: use no symmetry plane");
 }
@@ -143,8 +142,7 @@ int main(int argc, char** argv) {
   runCmd->add_option("-o,--output", run.output,
                      "output mesh (.ply, .obj, .off); in a batch a template such as out/{name}.ply")->required();
   runCmd->add_option("--render", run.renderFolder,
-                     "write before/after pictures (input, plain vs symmetric proxies and results, symmetry deviation) into this folder")
-      ->check(CLI::ExistingDirectory);
+                     "write before/after pictures (input, plain vs symmetric proxies and results, symmetry deviation) into this folder");
   runCmd->add_option("--summary", summaryPath, "batch: summary JSON (default: summary.json beside the outputs)");
   runCmd->add_option("--jobs", concurrentFiles, "batch: files processed at the same time")
       ->check(CLI::Range(1, 64))->capture_default_str();
