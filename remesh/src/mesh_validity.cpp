@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -367,13 +368,36 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     if (badPatch[chord.left]) chordsOf[chord.left].push_back(c);
     if (chord.right >= 0 && badPatch[chord.right]) chordsOf[chord.right].push_back(c);
   }
+  // Flooded vertices of every patch, for mirror partners on meshes that are symmetric only up to
+  // their tessellation (built when first needed).
+  std::vector<std::vector<int>> floodedOfPatch;
+  auto nearestFlooded = [&](int patch, const Vec3& target) {
+    if (floodedOfPatch.empty()) {
+      floodedOfPatch.resize(mesh.patches.size());
+      for (int v = 0; v < mesh.numVertices(); ++v) {
+        if (labels.flooded[v]) floodedOfPatch[mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]]].push_back(v);
+      }
+    }
+    int best = -1;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (int w : floodedOfPatch[patch]) {
+      const double d = (mesh.positions[w] - target).squaredNorm();
+      if (points.pointOfVertex[w] < 0 && d < bestDistance) {
+        bestDistance = d;
+        best = w;
+      }
+    }
+    return best;
+  };
   auto addInterior = [&](int patch, int v) {
     if (points.pointOfVertex[v] >= 0) return;
     const int p = points.add(v, mesh.positions[v], PointKind::kInterior);
     for (int k = 0; k < static_cast<int>(mesh.planes.size()); ++k) {
       const int mirrorPatch = mesh.patches[patch].mirror[k];
-      const int m = mesh.vertexMirror[k][v];
-      if (mirrorPatch < 0 || m < 0 || m == v || !labels.flooded[m] || points.pointOfVertex[m] >= 0) continue;
+      if (mirrorPatch < 0) continue;
+      int m = mesh.vertexMirror[k][v];
+      if (m < 0) m = nearestFlooded(mirrorPatch, mesh.reflect(k, mesh.positions[v]));
+      if (m < 0 || m == v || !labels.flooded[m] || points.pointOfVertex[m] >= 0) continue;
       if (mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[m]]] != mirrorPatch) continue;
       const int q = points.add(m, mesh.reflect(k, mesh.positions[v]), PointKind::kInterior);
       points.pair(p, q, k);

@@ -89,6 +89,7 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     mirrorPartners(mesh, points);
     const VertexLabels labels = labelVertices(mesh, chords, points);
     dual = dualTriangles(mesh, labels);
+    mirrorFollowingPatches(mesh, chords, points, dual);
     if (options.flipEdges) report.flips += flipEdgesPerPatch(mesh, points, dual);
     report.collapses += collapseDegenerateFaces(mesh, points, dual);
     ValidityCheck check = checkDualMesh(mesh, chords, points, dual, checkIntersections);

@@ -129,4 +129,76 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
   return out;
 }
 
+int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
+                           DualMesh& dual) {
+  const int np = static_cast<int>(mesh.patches.size());
+  // Phase 1: candidate pairs (lead, follower, plane).
+  std::vector<int> follower(np, -1), planeOf(np, -1);
+  for (int a = 0; a < np; ++a)
+    for (int k = 0; k < static_cast<int>(mesh.planes.size()); ++k) {
+      const int b = mesh.patches[a].mirror[k];
+      if (b > a && mesh.patches[b].mirror[k] == a && follower[a] < 0) {
+        follower[a] = b;
+        planeOf[a] = k;
+      }
+    }
+  // Phase 2: the chords around a lead must all correspond, point for point.
+  std::vector<char> eligible(np, 0);
+  for (int a = 0; a < np; ++a) eligible[a] = follower[a] >= 0;
+  auto partnerOf = [&](int p, int k) {
+    const MeshPoint& point = points.points[p];
+    return point.partner >= 0 && point.plane == k ? point.partner : -1;
+  };
+  for (const Chord& chord : chords.chords) {
+    for (int side : {chord.left, chord.right}) {
+      if (side < 0 || !eligible[side]) continue;
+      const int k = planeOf[side];
+      bool ok = chord.partner >= 0 && chord.plane == k;
+      if (ok) {
+        const Chord& other = chords.chords[chord.partner];
+        ok = other.left == follower[side] || other.right == follower[side];
+        std::vector<int> mine, theirs;
+        for (int i : chord.pointIndices) mine.push_back(partnerOf(points.pointOfVertex[chord.path[i]], k));
+        for (int i : other.pointIndices) theirs.push_back(points.pointOfVertex[other.path[i]]);
+        std::sort(mine.begin(), mine.end());
+        std::sort(theirs.begin(), theirs.end());
+        ok = ok && mine == theirs;
+      }
+      if (!ok) eligible[side] = 0;
+    }
+  }
+  // Phase 3: every point of a lead's triangles needs a partner.
+  for (std::size_t f = 0; f < dual.faces.size(); ++f) {
+    const int a = dual.facePatch[f];
+    if (!eligible[a]) continue;
+    for (int p : dual.faces[f])
+      if (partnerOf(p, planeOf[a]) < 0) eligible[a] = 0;
+  }
+  // Phase 4: drop the followers' triangles and add the mirrored leads' (orientation reversed).
+  std::vector<char> replaced(np, 0);
+  int replayed = 0;
+  for (int a = 0; a < np; ++a)
+    if (eligible[a]) {
+      replaced[follower[a]] = 1;
+      replayed += 1;
+    }
+  if (replayed == 0) return 0;
+  DualMesh out;
+  out.mergedInto = dual.mergedInto;
+  for (std::size_t f = 0; f < dual.faces.size(); ++f) {
+    const int a = dual.facePatch[f];
+    if (replaced[a]) continue;
+    out.faces.push_back(dual.faces[f]);
+    out.facePatch.push_back(a);
+    if (eligible[a]) {
+      const auto& t = dual.faces[f];
+      const int k = planeOf[a];
+      out.faces.push_back({partnerOf(t[0], k), partnerOf(t[2], k), partnerOf(t[1], k)});
+      out.facePatch.push_back(follower[a]);
+    }
+  }
+  dual = std::move(out);
+  return replayed;
+}
+
 }  // namespace symremesh

@@ -10,6 +10,7 @@
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/repair.h"
 #include "symremesh/remesh/meshing.h"
+#include "symremesh/remesh/remesh.h"
 
 #include <cstdlib>
 
@@ -136,6 +137,44 @@ TEST(Meshing, RealMeshesAreValidAt30And200Proxies) {
       EXPECT_FALSE(r.report.fellBackToInput);
       expectValidOutput(input, r.mesh);
     }
+  }
+}
+
+}  // namespace
+}  // namespace symremesh::test
+
+namespace symremesh::test {
+namespace {
+
+// The one call, partitionSurface then extractMesh, with the VSA partition.
+TEST(RemeshSurface, SymmetricBlobGivesValidSymmetricOutput) {
+  const IndexedMesh blob = symmetricBlob(4);
+  SymmetryPlane plane;
+  plane.plane = kPlaneX;
+  RemeshOptions options;
+  options.partition.proxies = 50;
+  options.partition.iterations = underSanitizer() ? 5 : 30;
+  const RemeshResult r = remeshSurface(toSurfaceMesh(blob), {plane}, options);
+  EXPECT_TRUE(r.meshing.valid);
+  expectValidOutput(blob, r.mesh);
+  EXPECT_GT(r.meshing.mirroredAnchors, 0);
+  EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), kPlaneX, 20000, 3), 1e-4);
+  EXPECT_FALSE(r.timings.empty());
+}
+
+TEST(RemeshSurface, PlainModeOnARealMesh) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "bunny-small.off");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  for (int proxies : {30, 200}) {
+    SCOPED_TRACE(testing::Message() << proxies << " proxies");
+    RemeshOptions options;
+    options.partition.proxies = proxies;
+    options.partition.iterations = underSanitizer() ? 3 : 10;
+    const RemeshResult r = remeshSurface(repaired.mesh, {}, options);
+    EXPECT_TRUE(r.meshing.valid);
+    EXPECT_FALSE(r.meshing.fellBackToInput);
+    EXPECT_EQ(r.meshing.mirroredAnchors, 0);
+    expectValidOutput(toIndexedMesh(repaired.mesh), r.mesh);
   }
 }
 
