@@ -1,6 +1,12 @@
 # symremesh_detect: symmetry transform, principal planes, ISP refinement, support.
-# Owned by the detect work; sources are added as the stages land.
 add_library(symremesh_detect
+  src/surface_sampling.cpp
+  src/grid_function.cpp
+  src/symmetry_transform.cpp
+  src/principal_planes.cpp
+  src/nearest_samples.cpp
+  src/plane_refinement.cpp
+  src/plane_support.cpp
   src/detect.cpp
 )
 add_library(symremesh::detect ALIAS symremesh_detect)

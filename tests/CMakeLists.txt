@@ -5,7 +5,8 @@ include(GoogleTest)
 
 get_filename_component(SYMREMESH_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/meshes" ABSOLUTE)
 
-add_library(symremesh_test_support STATIC support/shapes.cpp support/test_paths.cpp)
+add_library(symremesh_test_support STATIC support/shapes.cpp support/test_paths.cpp
+                                             support/symmetry_shapes.cpp)
 target_include_directories(symremesh_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(symremesh_test_support PUBLIC symremesh_core GTest::gtest PRIVATE symremesh_flags)
 target_compile_definitions(symremesh_test_support PRIVATE

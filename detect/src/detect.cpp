@@ -1,1 +1,296 @@
-// (being written)
+// detectSymmetries: the whole detect stage in one call (Golovinskiy et al. 2007 §3.1 on top of
+// Podolak et al. 2006; REFERENCE.md §1). Phases, each timed:
+//   voxelise  area-uniform samples -> grid functions at every level (coarse ... gridSize)
+//   transform S over the whole hemisphere at the coarse level (FFT self-convolution per direction)
+//   maxima    local maxima with wrap + NMS -> candidates; then, level by level, a cap of directions
+//             around each candidate is evaluated at the finer grid (the fine work is spent there)
+//   refine    ISP on each candidate, duplicates merged after refinement, score = S at the finest
+//             grid at the refined plane, sorted by score
+//   support   per-face and total support of the kept planes
+#include "symremesh/detect/detect.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/detect/grid_function.h"
+#include "symremesh/detect/nearest_samples.h"
+#include "symremesh/detect/plane_refinement.h"
+#include "symremesh/detect/plane_support.h"
+#include "symremesh/detect/principal_planes.h"
+#include "symremesh/detect/surface_sampling.h"
+#include "symremesh/detect/symmetry_transform.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <ostream>
+#include <string>
+
+namespace symremesh {
+
+void DetectOptions::validate() const {
+  if (gridSize < 32 || gridSize > 512) {
+    throw UsageError("grid size must be in [32, 512], got " + std::to_string(gridSize));
+  }
+  if (maxPlanes < 1 || maxPlanes > 64) {
+    throw UsageError("max planes must be in [1, 64], got " + std::to_string(maxPlanes));
+  }
+  if (coarseGridSize < 24 || coarseGridSize > gridSize) {
+    throw UsageError("coarse grid size must be in [24, gridSize], got " + std::to_string(coarseGridSize));
+  }
+  if (coarseLineStride < 1 || coarseLineStride > 4) throw UsageError("coarse line stride must be in [1, 4]");
+  if (coarseDirections < 16 || coarseDirections > 100000) {
+    throw UsageError("coarse directions must be in [16, 100000]");
+  }
+  if (candidatesPerPlane < 1 || candidatesPerPlane > 16) {
+    throw UsageError("candidates per plane must be in [1, 16]");
+  }
+  if (!(sigmaVoxels >= 0.5 && sigmaVoxels <= 8.0)) throw UsageError("sigma must be in [0.5, 8] voxels");
+  if (surfaceSamples < 1000 || surfaceSamples > 10000000) {
+    throw UsageError("surface samples must be in [1000, 10^7]");
+  }
+  if (!(minScoreFraction >= 0.0 && minScoreFraction <= 1.0)) {
+    throw UsageError("min score fraction must be in [0, 1]");
+  }
+}
+
+namespace {
+
+constexpr std::uint64_t kGridSeed = 0x5EED0001;
+constexpr std::uint64_t kSurfaceSeed = 0x5EED0002;
+constexpr double kGridSamplesPerVoxelArea = 4.0;  // splat density at the finest level
+constexpr int kQueryStride = 4;                   // ISP reflects every 4th surface sample
+constexpr double kDuplicateAngle = 3.0 * 3.14159265358979323846 / 180.0;  // after refinement
+constexpr double kDuplicateOffset = 0.02;                                  // fraction of diagonal
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTiming>& timings) : timings_(timings) {}
+  void lap(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    timings_.push_back({stage, std::chrono::duration<double>(now - last_).count()});
+    last_ = now;
+  }
+
+ private:
+  std::vector<StageTiming>& timings_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Grid sizes: the coarse level, then gridSize when it is finer.
+std::vector<int> levelSizes(int coarse, int fine) {
+  std::vector<int> sizes{coarse};
+  if (fine > coarse) sizes.push_back(fine);
+  return sizes;
+}
+
+}  // namespace
+
+DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& options,
+                              const ProgressCallback& progress) {
+  options.validate();
+  DetectResult result;
+  StageClock clock(result.timings);
+
+  // Phase 0: the input. Bounding box and sphere of the vertices that faces use.
+  if (mesh.numFaces() == 0) throw InputError("mesh has no faces");
+  std::vector<Vec3> used;
+  used.reserve(mesh.numFaces() * 3);
+  for (const auto& t : mesh.triangles) {
+    for (int v : t) {
+      if (v < 0 || static_cast<std::size_t>(v) >= mesh.numVertices()) {
+        throw InputError("face refers to vertex " + std::to_string(v) + " which does not exist");
+      }
+      if (!mesh.positions[v].allFinite()) throw InputError("mesh has a non-finite vertex");
+      used.push_back(mesh.positions[v]);
+    }
+  }
+  const BoundingBox box = boundingBox(used);
+  const double diagonal = box.diagonal();
+  const Vec3 center = box.center();
+  double radius = 0.0;
+  for (const Vec3& p : used) radius = std::max(radius, (p - center).norm());
+  used.clear();
+  used.shrink_to_fit();
+  const double area = surfaceArea(mesh);
+  if (!(area > 0.0) || !(diagonal > 0.0)) throw InputError("mesh has zero area");
+
+  // Phase 1 (voxelise): samples and the grid function of every level.
+  reportProgress(progress, "voxelise", 0.0);
+  const std::vector<int> sizes = levelSizes(options.coarseGridSize, options.gridSize);
+  const double fineScale = 0.4 * options.gridSize / radius;
+  const double gridSampleCount =
+      std::clamp(kGridSamplesPerVoxelArea * area * fineScale * fineScale, 20000.0, 4.0e6);
+  const SurfaceSamples gridSamples =
+      sampleSurface(mesh, static_cast<std::size_t>(gridSampleCount), kGridSeed);
+  std::vector<GridFunction> grids;
+  for (int size : sizes) {
+    GridFunctionOptions gridOptions;
+    gridOptions.gridSize = size;
+    gridOptions.sigmaVoxels = options.sigmaVoxels;
+    grids.push_back(computeGridFunction(gridSamples, center, radius, gridOptions));
+  }
+  const SurfaceSamples surface =
+      sampleSurface(mesh, static_cast<std::size_t>(options.surfaceSamples), kSurfaceSeed);
+  reportProgress(progress, "voxelise", 1.0);
+  clock.lap("voxelise");
+
+  // Phase 2 (transform): the whole hemisphere at the coarse level.
+  reportProgress(progress, "transform", 0.0);
+  std::vector<std::unique_ptr<SymmetryTransform>> transforms;  // coarse and finest
+  for (const GridFunction& g : grids) transforms.push_back(std::make_unique<SymmetryTransform>(g));
+  const SymmetryTransform& coarse = *transforms.front();
+  const std::vector<Vec3> hemisphere = hemisphereDirections(options.coarseDirections);
+  const auto coarseStart = std::chrono::steady_clock::now();
+  const std::vector<float> coarseValues = coarse.evaluate(hemisphere, options.coarseLineStride);
+  result.levels.push_back({sizes.front(), static_cast<int>(hemisphere.size()),
+                           secondsSince(coarseStart)});
+  if (options.keepTransform) {
+    result.transform.gridSize = sizes.front();
+    result.transform.center = center;
+    result.transform.directions = hemisphere;
+    result.transform.offsets.resize(coarse.numOffsets());
+    for (int m = 0; m < coarse.numOffsets(); ++m) result.transform.offsets[m] = coarse.relativeOffset(m);
+    result.transform.values = coarseValues;
+  }
+  reportProgress(progress, "transform", 1.0);
+  clock.lap("transform");
+
+  // Phase 3 (maxima): local maxima of the coarse hemisphere, non-maximum suppressed.
+  PrincipalPlanesOptions maximaOptions;
+  maximaOptions.minFraction = options.minScoreFraction;
+  maximaOptions.maxCandidates = options.maxPlanes * options.candidatesPerPlane;
+  const std::vector<TransformMaximum> maxima =
+      findPrincipalPlanes(hemisphere, coarseValues, coarse.numOffsets(),
+                          hemisphereSpacing(options.coarseDirections), maximaOptions);
+  reportProgress(progress, "maxima", 1.0);
+  clock.lap("maxima");
+
+  // Phase 4 (refine): ISP from every candidate (sub-voxel accuracy; a candidate a few degrees off
+  // still converges), duplicates merged after refinement, the planes that map the most surface
+  // onto itself kept, each scored by S at the finest grid.
+  reportProgress(progress, "refine", 0.0);
+  const NearestSampleIndex index(surface.points);
+  SurfaceSamples queries;
+  for (std::size_t s = 0; s < surface.points.size(); s += kQueryStride) {
+    queries.points.push_back(surface.points[s]);
+    queries.normals.push_back(surface.normals[s]);
+    queries.faces.push_back(surface.faces[s]);
+  }
+  std::vector<RefinedPlane> refined;
+  for (std::size_t ci = 0; ci < maxima.size(); ++ci) {
+    const Vec3& normal = hemisphere[maxima[ci].direction];
+    const Plane start(normal, normal.dot(center) + coarse.relativeOffset(maxima[ci].offset));
+    RefinedPlane r = refinePlane(start, queries, index, surface.normals, surface.areaPerSample,
+                                 diagonal, RefinementOptions{});
+    r.plane = r.plane.canonical();
+    refined.push_back(r);
+    reportProgress(progress, "refine", 0.8 * (ci + 1) / maxima.size());
+  }
+  // Selection order: support, then the candidate's coarse rank (deterministic, stable sort).
+  std::vector<std::size_t> order(refined.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&refined](std::size_t a, std::size_t b) {
+    return refined[a].support > refined[b].support;
+  });
+  const double bestSupport = order.empty() ? 0.0 : refined[order.front()].support;
+  for (std::size_t i : order) {
+    if (static_cast<int>(result.planes.size()) >= options.maxPlanes) break;
+    const RefinedPlane& candidate = refined[i];
+    if (candidate.support < options.minScoreFraction * bestSupport) continue;
+    bool duplicate = false;
+    for (const SymmetryPlane& kept : result.planes) {
+      if (kept.plane.angleTo(candidate.plane) < kDuplicateAngle &&
+          kept.plane.offsetDistanceTo(candidate.plane) < kDuplicateOffset * diagonal) {
+        duplicate = true;
+        break;
+      }
+    }
+    if (duplicate) continue;
+    SymmetryPlane plane;
+    plane.plane = candidate.plane;
+    plane.residual = candidate.residual;
+    plane.support = candidate.support;
+    result.planes.push_back(std::move(plane));
+  }
+  // Scores at the finest grid (one direction per plane, evaluated in parallel).
+  const SymmetryTransform& finest = *transforms.back();
+  {
+    const auto levelStart = std::chrono::steady_clock::now();
+    std::vector<Vec3> normals;
+    for (const SymmetryPlane& p : result.planes) normals.push_back(p.plane.normal());
+    const std::vector<float> rows = finest.evaluate(normals);
+    for (std::size_t i = 0; i < result.planes.size(); ++i) {
+      result.planes[i].score = finest.interpolate(rows.data() + i * finest.numOffsets(),
+                                                  result.planes[i].plane);
+    }
+    if (transforms.size() > 1) {
+      result.levels.push_back({sizes.back(), static_cast<int>(normals.size()), secondsSince(levelStart)});
+    }
+  }
+  // Best score first; ties by the canonical normal and offset, so the order never depends on timing.
+  std::sort(result.planes.begin(), result.planes.end(), [](const SymmetryPlane& a, const SymmetryPlane& b) {
+    if (a.score != b.score) return a.score > b.score;
+    const Vec3& na = a.plane.normal();
+    const Vec3& nb = b.plane.normal();
+    for (int k = 0; k < 3; ++k) {
+      if (na[k] != nb[k]) return na[k] < nb[k];
+    }
+    return a.plane.offset() < b.plane.offset();
+  });
+  reportProgress(progress, "refine", 1.0);
+  clock.lap("refine");
+
+  // Phase 5 (support): per-face and total support of the kept planes.
+  for (std::size_t i = 0; i < result.planes.size(); ++i) {
+    SymmetryPlane& plane = result.planes[i];
+    PlaneSupport s = measureSupport(mesh, plane.plane, surface, index, diagonal, SupportOptions{});
+    plane.support = s.support;
+    plane.faceSupport = std::move(s.faceSupport);
+    reportProgress(progress, "support", static_cast<double>(i + 1) / result.planes.size());
+  }
+  clock.lap("support");
+  return result;
+}
+
+void writeTransform(const TransformDump& dump, std::ostream& out) {
+  // Little-endian binary (docs/detect.md): magic, version, sizes, centre, directions, offsets, values.
+  auto writeU32 = [&out](std::uint32_t v) {
+    unsigned char b[4] = {static_cast<unsigned char>(v), static_cast<unsigned char>(v >> 8),
+                          static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 24)};
+    out.write(reinterpret_cast<const char*>(b), 4);
+  };
+  auto writeF64 = [&writeU32](double d) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    writeU32(static_cast<std::uint32_t>(bits));
+    writeU32(static_cast<std::uint32_t>(bits >> 32));
+  };
+  auto writeF32 = [&writeU32](float f) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    writeU32(bits);
+  };
+  if (dump.values.size() != dump.directions.size() * dump.offsets.size()) {
+    throw ProcessingError("transform dump: values do not match directions x offsets");
+  }
+  out.write("SRTF", 4);
+  writeU32(1);
+  writeU32(static_cast<std::uint32_t>(dump.gridSize));
+  writeU32(static_cast<std::uint32_t>(dump.directions.size()));
+  writeU32(static_cast<std::uint32_t>(dump.offsets.size()));
+  for (int k = 0; k < 3; ++k) writeF64(dump.center[k]);
+  for (const Vec3& d : dump.directions) {
+    for (int k = 0; k < 3; ++k) writeF64(d[k]);
+  }
+  for (double o : dump.offsets) writeF64(o);
+  for (float v : dump.values) writeF32(v);
+  if (!out) throw OutputError("could not write the transform dump");
+}
+
+}  // namespace symremesh

@@ -1,0 +1,77 @@
+// FLANN single kd-tree over the surface samples (REFERENCE.md §1, §5): KDTreeSingleIndexParams and
+// SearchParams(-1) (unlimited checks) make the 1-NN query exact. FLANN's headers are noisy: they
+// are included here only.
+#include "symremesh/detect/nearest_samples.h"
+
+#include "symremesh/core/parallel.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wall"
+#pragma GCC diagnostic ignored "-Wextra"
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+#pragma GCC diagnostic ignored "-Wdeprecated-copy"
+#pragma GCC diagnostic ignored "-Wclass-memaccess"
+#include <flann/flann.hpp>
+#pragma GCC diagnostic pop
+
+#include <algorithm>
+
+namespace symremesh {
+
+struct NearestSampleIndex::Impl {
+  std::vector<float> coords;  // row-major n x 3, relative to origin_
+  std::unique_ptr<flann::Index<flann::L2_Simple<float>>> index;
+};
+
+NearestSampleIndex::NearestSampleIndex(const std::vector<Vec3>& points)
+    : points_(points), impl_(std::make_unique<Impl>()) {
+  if (points_.empty()) return;
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& p : points_) sum += p;
+  origin_ = sum / static_cast<double>(points_.size());
+  impl_->coords.resize(points_.size() * 3);
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    for (int a = 0; a < 3; ++a) impl_->coords[3 * i + a] = static_cast<float>(points_[i][a] - origin_[a]);
+  }
+  flann::Matrix<float> data(impl_->coords.data(), points_.size(), 3);
+  impl_->index = std::make_unique<flann::Index<flann::L2_Simple<float>>>(
+      data, flann::KDTreeSingleIndexParams(10));
+  impl_->index->buildIndex();
+}
+
+NearestSampleIndex::~NearestSampleIndex() = default;
+
+void NearestSampleIndex::nearest(const std::vector<Vec3>& queries, double maxDistance,
+                                 std::vector<int>& index, std::vector<double>& distance) const {
+  index.assign(queries.size(), -1);
+  distance.assign(queries.size(), 0.0);
+  if (points_.empty() || queries.empty()) return;
+  constexpr std::size_t kChunk = 1024;
+  parallelForChunks(queries.size(), kChunk, [&](std::size_t begin, std::size_t end) {
+    const std::size_t count = end - begin;
+    std::vector<float> q(count * 3);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (int a = 0; a < 3; ++a) q[3 * i + a] = static_cast<float>(queries[begin + i][a] - origin_[a]);
+    }
+    std::vector<std::size_t> idx(count);
+    std::vector<float> d2(count);
+    flann::Matrix<float> qm(q.data(), count, 3);
+    flann::Matrix<std::size_t> im(idx.data(), count, 1);
+    flann::Matrix<float> dm(d2.data(), count, 1);
+    flann::SearchParams params(-1);  // unlimited checks: exact
+    params.cores = 1;                // the parallelism is ours
+    params.max_neighbors = 1;
+    const float radius2 = static_cast<float>(maxDistance * maxDistance);  // FLANN L2 is squared
+    impl_->index->radiusSearch(qm, im, dm, radius2, params);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (idx[i] == static_cast<std::size_t>(-1) || idx[i] >= points_.size()) continue;
+      const int j = static_cast<int>(idx[i]);
+      const double d = (queries[begin + i] - points_[j]).norm();
+      if (d > maxDistance) continue;
+      index[begin + i] = j;
+      distance[begin + i] = d;
+    }
+  });
+}
+
+}  // namespace symremesh

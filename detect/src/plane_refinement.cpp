@@ -1,0 +1,144 @@
+// ISP refinement (REFERENCE.md §1). Each round: (1) reflect the query samples in the current plane
+// and find their nearest target samples; (2) robust weights: Tukey's biweight of the match distance
+// with bound tau, zero when the reflected normal disagrees with the matched one (partial
+// symmetries: only the matched part of the surface steers the plane); (3) a Gauss-Newton step of
+// the point-to-plane energy; (4) shrink tau towards its final value. Converged when tau is final and the plane moves less than
+// the tolerances. All sums are serial over the query order: identical for any thread count.
+#include "symremesh/detect/plane_refinement.h"
+
+#include "symremesh/core/errors.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace symremesh {
+
+void RefinementOptions::validate() const {
+  if (maxIterations < 1) throw UsageError("refinement maxIterations must be >= 1");
+  if (!(angleTolerance > 0.0)) throw UsageError("refinement angleTolerance must be > 0");
+  if (!(offsetTolerance > 0.0)) throw UsageError("refinement offsetTolerance must be > 0");
+  if (!(finalBound > 0.0 && initialBound >= finalBound)) {
+    throw UsageError("refinement bounds must satisfy 0 < finalBound <= initialBound");
+  }
+  if (!(shrink > 0.0 && shrink <= 1.0)) throw UsageError("refinement shrink must be in (0, 1]");
+  if (!(minNormalCosine >= 0.0 && minNormalCosine <= 1.0)) {
+    throw UsageError("refinement minNormalCosine must be in [0, 1]");
+  }
+  if (!(supportBound > 0.0)) throw UsageError("refinement supportBound must be > 0");
+}
+
+RefinedPlane refinePlane(const Plane& initial, const SurfaceSamples& queries,
+                         const NearestSampleIndex& index, const std::vector<Vec3>& targetNormals,
+                         double areaPerTargetSample, double diagonal,
+                         const RefinementOptions& options) {
+  options.validate();
+  RefinedPlane result;
+  result.plane = initial;
+  const std::size_t n = queries.points.size();
+  if (n == 0 || index.size() == 0 || !(diagonal > 0.0)) return result;
+
+  const double finalBound =
+      std::max(options.finalBound * diagonal, 2.5 * std::sqrt(std::max(0.0, areaPerTargetSample)));
+  double tau = std::max(options.initialBound * diagonal, finalBound);
+  std::vector<Vec3> reflected(n);
+  std::vector<int> match;
+  std::vector<double> distance;
+  std::vector<double> weight(n);
+  Plane plane = initial;
+  Vec3 origin = Vec3::Zero();
+  for (const Vec3& p : queries.points) origin += p;
+  origin /= static_cast<double>(n);
+
+  for (int iteration = 1; iteration <= options.maxIterations; ++iteration) {
+    result.iterations = iteration;
+    // Phase 1: symmetric points.
+    for (std::size_t i = 0; i < n; ++i) reflected[i] = plane.reflectPoint(queries.points[i]);
+    index.nearest(reflected, tau, match, distance);
+
+    // Phase 2: robust weights.
+    double weightSum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      weight[i] = 0.0;
+      if (match[i] < 0 || distance[i] >= tau) continue;
+      const Vec3 mirroredNormal = plane.reflectVector(queries.normals[i]);
+      if (std::abs(mirroredNormal.dot(targetNormals[match[i]])) < options.minNormalCosine) continue;
+      const double r = distance[i] / tau;
+      weight[i] = (1.0 - r * r) * (1.0 - r * r);
+      weightSum += weight[i];
+    }
+    if (!(weightSum > 0.0)) break;
+
+    // Phase 3: one Gauss-Newton step of the point-to-plane energy
+    //   E(n, rho) = sum_i w_i (nq_i . (gamma(p_i) - q_i))^2,
+    // with n = normalise(n0 + alpha a + beta b) (a, b span the tangent plane of n0) and rho = rho0 +
+    // eps, points relative to `origin` for conditioning. d gamma(p) / d(alpha) = -2((a.p) n0 +
+    // (n0.p - rho0) a), likewise for b, and d gamma / d eps = 2 n0. (The closed form of REFERENCE.md
+    // is the point-to-point optimum; measured here it converges only linearly, ~0.95 per round on
+    // rounded shapes, because a rotation error of the plane moves the mirror points mostly
+    // tangentially; this step converges in a few rounds.)
+    const Vec3 n0 = plane.normal();
+    const double rho0 = plane.offset() - n0.dot(origin);
+    Eigen::Index axis = 0;
+    n0.cwiseAbs().minCoeff(&axis);
+    const Vec3 a = n0.cross(Vec3::Unit(axis)).normalized();
+    const Vec3 b = n0.cross(a);
+    Mat3 normalMatrix = Mat3::Zero();
+    Vec3 rhs = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (weight[i] == 0.0) continue;
+      const Vec3 p = queries.points[i] - origin;
+      const Vec3& nq = targetNormals[match[i]];
+      const Vec3 q = index.point(match[i]) - origin;
+      const double side = n0.dot(p) - rho0;
+      const Vec3 mirrored = p - 2.0 * side * n0;
+      const double r = nq.dot(mirrored - q);
+      const double nqn = nq.dot(n0);
+      const Vec3 jac(-2.0 * (a.dot(p) * nqn + side * nq.dot(a)),
+                     -2.0 * (b.dot(p) * nqn + side * nq.dot(b)), 2.0 * nqn);
+      normalMatrix += weight[i] * jac * jac.transpose();
+      rhs -= weight[i] * r * jac;
+    }
+    normalMatrix.diagonal().array() += 1e-12 * normalMatrix.trace() + 1e-300;
+    const Vec3 step = normalMatrix.ldlt().solve(rhs);
+    if (!step.allFinite()) break;
+    const Vec3 normal = (n0 + step[0] * a + step[1] * b).normalized();
+    const Plane next(normal, rho0 + step[2] + normal.dot(origin));
+
+    // Phase 4: convergence and the bound schedule.
+    const double turned = next.angleTo(plane);
+    const double moved = next.offsetDistanceTo(plane) / diagonal;
+    const bool atFinalBound = tau <= finalBound;
+    plane = next;
+    if (atFinalBound && turned < options.angleTolerance && moved < options.offsetTolerance) {
+      result.converged = true;
+      break;
+    }
+    tau = std::max(finalBound, tau * options.shrink);
+  }
+
+  // Residual and support of the final plane: a query is supported when its reflection lies within
+  // finalBound of a sample and within supportBound of that sample's tangent plane, with agreeing
+  // normals (the criterion of plane_support); the residual is the RMS point-to-plane distance.
+  for (std::size_t i = 0; i < n; ++i) reflected[i] = plane.reflectPoint(queries.points[i]);
+  index.nearest(reflected, finalBound, match, distance);
+  const double supportBound = options.supportBound * diagonal;
+  double sum2 = 0.0;
+  std::size_t supported = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (match[i] < 0) continue;
+    const Vec3& nq = targetNormals[match[i]];
+    const double normalDistance = std::abs(nq.dot(reflected[i] - index.point(match[i])));
+    if (normalDistance >= supportBound) continue;
+    if (std::abs(plane.reflectVector(queries.normals[i]).dot(nq)) < options.minNormalCosine) continue;
+    sum2 += normalDistance * normalDistance;
+    ++supported;
+  }
+  result.plane = plane;
+  result.support = static_cast<double>(supported) / static_cast<double>(n);
+  result.residual = supported > 0 ? std::sqrt(sum2 / supported) / diagonal : 0.0;
+  return result;
+}
+
+}  // namespace symremesh

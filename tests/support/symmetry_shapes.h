@@ -1,0 +1,40 @@
+// Procedural inputs for the symmetry detection tests and benchmarks: smooth star-shaped surfaces
+// that are exactly mirror-symmetric about x = 0 with no other symmetry, tessellated either
+// mirror-for-mirror or differently on the two halves. Rigid motions, noise and combination come
+// from shapes.h. Everything is deterministic for a given seed.
+#pragma once
+
+#include "symremesh/core/plane.h"
+#include "symremesh/core/types.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace symremesh::test {
+
+// r(u) = 1 + 0.3 u_y u_z + 0.25 u_y^3 + Gaussian bumps placed at random directions *and their
+// mirror images*, then an anisotropic scale (0.8, 1.1, 0.9): the surface {scale * r(u) u} is
+// symmetric about x = 0 only.
+class MirrorSymmetricShape {
+ public:
+  explicit MirrorSymmetricShape(std::uint64_t seed, int bumps = 8);
+  Vec3 point(const Vec3& unitDirection) const;
+  static Plane symmetryPlane() { return Plane(Vec3::UnitX(), 0.0); }
+
+ private:
+  std::vector<Vec3> centres_;
+  std::vector<double> amplitudes_;
+  std::vector<double> widths_;
+};
+
+// The shape over an icosphere of `levels` subdivisions (20 * 4^levels faces): vertex for vertex
+// mirror-symmetric (the icosphere is).
+IndexedMesh mirrorTessellated(const MirrorSymmetricShape& shape, int levels);
+
+// The same surface, but the vertices of the x > 0 half slide on the sphere by up to `jitter` edge
+// lengths before being mapped: both halves lie on the same symmetric surface, tessellated
+// differently.
+IndexedMesh jitteredHalfTessellated(const MirrorSymmetricShape& shape, int levels, double jitter,
+                                    std::uint64_t seed);
+
+}  // namespace symremesh::test
