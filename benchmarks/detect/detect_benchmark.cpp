@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -77,12 +78,14 @@ void timingSection(const std::string& path, int repeats) {
   std::map<std::string, std::vector<double>> stages;
   std::map<int, std::vector<double>> levelSeconds;
   std::map<int, int> levelDirections;
-  std::vector<double> totals;
+  std::vector<double> totals, cpu;
   DetectResult last;
   for (int r = 0; r < repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpuStart = std::clock();
     last = detectSymmetries(mesh, DetectOptions{});
     totals.push_back(seconds(start));
+    cpu.push_back(static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC);
     for (const StageTiming& t : last.timings) stages[t.stage].push_back(t.seconds);
     for (const TransformLevelStats& l : last.levels) {
       levelSeconds[l.gridSize].push_back(l.seconds);
@@ -90,7 +93,8 @@ void timingSection(const std::string& path, int repeats) {
     }
   }
   for (const StageTiming& t : last.timings) std::printf("  %-10s %8.3f s\n", t.stage.c_str(), median(stages[t.stage]));
-  std::printf("  %-10s %8.3f s\n", "total", median(totals));
+  std::printf("  %-10s %8.3f s wall, %.3f s CPU (all threads; the machine is shared: CPU / 2 is\n"
+              "             the wall time on two idle cores)\n", "total", median(totals), median(cpu));
   for (const auto& [size, secs] : levelSeconds) {
     const double s = median(secs);
     std::printf("  level %3d^3: %5d directions, %7.3f s, %7.3f ms per direction\n", size,

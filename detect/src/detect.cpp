@@ -10,6 +10,7 @@
 #include "symremesh/detect/detect.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/core/parallel.h"
 #include "symremesh/detect/grid_function.h"
 #include "symremesh/detect/nearest_samples.h"
 #include "symremesh/detect/plane_refinement.h"
@@ -60,7 +61,7 @@ namespace {
 constexpr std::uint64_t kGridSeed = 0x5EED0001;
 constexpr std::uint64_t kSurfaceSeed = 0x5EED0002;
 constexpr double kGridSamplesPerVoxelArea = 4.0;  // splat density at the finest level
-constexpr int kQueryStride = 4;                   // ISP reflects every 4th surface sample
+constexpr int kQueryStride = 8;                   // ISP reflects every 8th surface sample
 constexpr double kDuplicateAngle = 3.0 * 3.14159265358979323846 / 180.0;  // after refinement
 constexpr double kDuplicateOffset = 0.02;                                  // fraction of diagonal
 
@@ -182,16 +183,16 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
     queries.normals.push_back(surface.normals[s]);
     queries.faces.push_back(surface.faces[s]);
   }
-  std::vector<RefinedPlane> refined;
-  for (std::size_t ci = 0; ci < maxima.size(); ++ci) {
+  // Candidates are independent: refined in parallel, each by a pure function of its start.
+  std::vector<RefinedPlane> refined(maxima.size());
+  parallelFor(maxima.size(), [&](std::size_t ci) {
     const Vec3& normal = hemisphere[maxima[ci].direction];
     const Plane start(normal, normal.dot(center) + coarse.relativeOffset(maxima[ci].offset));
-    RefinedPlane r = refinePlane(start, queries, index, surface.normals, surface.areaPerSample,
-                                 diagonal, RefinementOptions{});
-    r.plane = r.plane.canonical();
-    refined.push_back(r);
-    reportProgress(progress, "refine", 0.8 * (ci + 1) / maxima.size());
-  }
+    refined[ci] = refinePlane(start, queries, index, surface.normals, surface.areaPerSample,
+                              diagonal, RefinementOptions{});
+    refined[ci].plane = refined[ci].plane.canonical();
+  }, 1);
+  reportProgress(progress, "refine", 0.8);
   // Selection order: support, then the candidate's coarse rank (deterministic, stable sort).
   std::vector<std::size_t> order(refined.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -247,13 +248,13 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
   clock.lap("refine");
 
   // Phase 5 (support): per-face and total support of the kept planes.
-  for (std::size_t i = 0; i < result.planes.size(); ++i) {
+  parallelFor(result.planes.size(), [&](std::size_t i) {
     SymmetryPlane& plane = result.planes[i];
     PlaneSupport s = measureSupport(mesh, plane.plane, surface, index, diagonal, SupportOptions{});
     plane.support = s.support;
     plane.faceSupport = std::move(s.faceSupport);
-    reportProgress(progress, "support", static_cast<double>(i + 1) / result.planes.size());
-  }
+  }, 1);
+  reportProgress(progress, "support", 1.0);
   clock.lap("support");
   return result;
 }
