@@ -126,7 +126,8 @@ struct VsaPartitioner::Impl {
   State best;
   std::vector<std::string> warnings;
   std::vector<StageTiming> timings;
-  Queue queue, fallback;  // the flood's queues (members only to keep their memory)
+  Queue queue, fallback;     // the flood's queues (members only to keep their memory)
+  std::vector<int> lastPush; // the flood's per-face record of the last entry pushed
 
   int numTransforms() const { return part.numTransforms(); }
   int numProxies() const { return static_cast<int>(part.proxies.size()); }
@@ -254,17 +255,26 @@ struct VsaPartitioner::Impl {
         if (g >= 0 && label[g] == p && transform[g] == t) return true;
       return false;
     };
+    // The error of (face, proxy, transform) does not change during a flood, so an entry equal to
+    // the last one pushed for a face is already queued: skip it (most duplicate pushes are of a
+    // face touching several faces of one patch). A refused entry clears the record.
+    lastPush.assign(n, -1);
+    auto pushOnce = [&](int g, int p, int t) {
+      const int key = p * numT + t;
+      if (lastPush[g] == key) return;
+      lastPush[g] = key;
+      queue.push({metric->error(g, t, part.proxies[p]), g, p, t});
+    };
     auto assign = [&](int f, int p, int t) {
       label[f] = p;
       transform[f] = t;
       ++patchSize[static_cast<std::size_t>(p) * numT + t];
-      const Proxy& proxy = part.proxies[p];
       // Neighbours for P, each with its preferred transform (or, failing that, ours).
       for (int g : neighbours[f]) {
         if (g < 0 || label[g] >= 0) continue;
         const int tg = preferred[g];
-        queue.push({metric->error(g, tg, proxy), g, p, tg});
-        if (tg != t) fallback.push({metric->error(g, t, proxy), g, p, t});
+        pushOnce(g, p, tg);
+        if (tg != t) fallback.push({metric->error(g, t, part.proxies[p]), g, p, t});
       }
       // The face nearest to our mirror image, for P's paired transform.
       const int k = t > 0 ? t - 1 : part.faceSymmetry[f];
@@ -272,7 +282,7 @@ struct VsaPartitioner::Impl {
       const int g = part.mirrorFace[k][f];
       const int paired = t == 0 ? k + 1 : 0;
       if (g >= 0 && label[g] < 0 && part.faceSymmetry[g] == k && preferred[g] == paired)
-        queue.push({metric->error(g, paired, proxy), g, p, paired});
+        pushOnce(g, p, paired);
     };
 
     // Phase 1: the seeds.
@@ -286,7 +296,10 @@ struct VsaPartitioner::Impl {
       else fallback.pop();
       if (label[e.face] >= 0) continue;
       const int size = patchSize[static_cast<std::size_t>(e.proxy) * numT + e.transform];
-      if (main && size > 0 && !touchesPatch(e.face, e.proxy, e.transform)) continue;
+      if (main && size > 0 && !touchesPatch(e.face, e.proxy, e.transform)) {
+        lastPush[e.face] = -1;
+        continue;
+      }
       assign(e.face, e.proxy, e.transform);
     }
   }

@@ -9,7 +9,8 @@ symremesh_add_test(remesh_partition_tests
     proxy_fit_test.cpp
     mirror_map_test.cpp
     vsa_partition_test.cpp
-  LIBS symremesh_remesh)
+    vsa_partition_real_test.cpp
+  LIBS symremesh_remesh symremesh_pipeline)
 
 # Meshing tests (owned by the meshing work).
 symremesh_add_test(remesh_meshing_tests
