@@ -13,7 +13,8 @@
 //   nearest to its mirror image for P's paired transform (Fig. 4b). A face may join (P, t) only
 //   if that patch is still empty or the face touches it, so patches stay connected. A neighbour
 //   whose preferred patch is refused falls back to its pusher's transform in a second queue that
-//   is drained only when the first is empty: every face of every seeded component is labelled.
+//   is drained only when the first is empty (a third one, drained last, when that transform is
+//   not one the face may use): every face of every seeded component is labelled.
 // - The metric's optimal proxy is closed form (proxy_fit.h), so a refit never raises the energy;
 //   the flood may, so an iteration that raises it is undone (the "error stops dropping" stop).
 // - Teleportation (VSA §5.3, §3.2 "individual patches ... to be deleted") works on proxy moments:
@@ -126,7 +127,7 @@ struct VsaPartitioner::Impl {
   State best;
   std::vector<std::string> warnings;
   std::vector<StageTiming> timings;
-  Queue queue, fallback;     // the flood's queues (members only to keep their memory)
+  Queue queue, fallback, lastResort;  // the flood's queues (members only to keep their memory)
   std::vector<int> lastPush; // the flood's per-face record of the last entry pushed
 
   int numTransforms() const { return part.numTransforms(); }
@@ -249,6 +250,7 @@ struct VsaPartitioner::Impl {
     std::vector<int> patchSize(static_cast<std::size_t>(numProxies()) * numT, 0);
     queue.clear();
     fallback.clear();
+    lastResort.clear();
 
     auto touchesPatch = [&](int f, int p, int t) {
       for (int g : neighbours[f])
@@ -274,7 +276,9 @@ struct VsaPartitioner::Impl {
         if (g < 0 || label[g] >= 0) continue;
         const int tg = preferred[g];
         pushOnce(g, p, tg);
-        if (tg != t) fallback.push({metric->error(g, t, part.proxies[p]), g, p, t});
+        if (tg == t) continue;
+        const bool allowed = t == 0 || t == part.faceSymmetry[g] + 1;
+        (allowed ? fallback : lastResort).push({metric->error(g, t, part.proxies[p]), g, p, t});
       }
       // The face nearest to our mirror image, for P's paired transform.
       const int k = t > 0 ? t - 1 : part.faceSymmetry[f];
@@ -288,12 +292,13 @@ struct VsaPartitioner::Impl {
     // Phase 1: the seeds.
     for (const Seed& s : seeds)
       if (label[s.face] < 0) assign(s.face, s.proxy, s.transform);
-    // Phase 2: grow by increasing error; the fallback queue only when the main one is empty.
-    while (!queue.empty() || !fallback.empty()) {
+    // Phase 2: grow by increasing error; the fallback queue only when the main one is empty, the
+    // last resort (a transform the face may not use) only when both are.
+    while (!queue.empty() || !fallback.empty() || !lastResort.empty()) {
       const bool main = !queue.empty();
-      const QueueEntry e = main ? queue.top() : fallback.top();
-      if (main) queue.pop();
-      else fallback.pop();
+      Queue& from = main ? queue : (!fallback.empty() ? fallback : lastResort);
+      const QueueEntry e = from.top();
+      from.pop();
       if (label[e.face] >= 0) continue;
       const int size = patchSize[static_cast<std::size_t>(e.proxy) * numT + e.transform];
       if (main && size > 0 && !touchesPatch(e.face, e.proxy, e.transform)) {

@@ -193,6 +193,32 @@ TEST(VsaPartition, GivenFaceSupportDecidesWhereMirrorsPair) {
   EXPECT_GT(mirrorConsistency(w.partition).mirroredFaceArea, 0.9);
 }
 
+TEST(VsaPartition, SeveralPlanesEachFaceUsesItsStrongest) {
+  // The icosphere is exactly symmetric about x = 0 and y = 0. Give plane 0 the upper half and
+  // plane 1 the lower half (per-face support, as detect would): each face may only use the
+  // identity or its own plane's reflection, and both halves pair up (paper §4.2).
+  const IndexedMesh sphere = test::icosphere(3);
+  const SurfaceMesh mesh = toSurfaceMesh(sphere);
+  SymmetryPlane x = userPlane(Plane(Vec3::UnitX(), 0.0)), y = userPlane(Plane(Vec3::UnitY(), 0.0));
+  for (std::size_t f = 0; f < sphere.numFaces(); ++f) {
+    const auto& t = sphere.triangles[f];
+    const double z = sphere.positions[t[0]].z() + sphere.positions[t[1]].z() + sphere.positions[t[2]].z();
+    x.faceSupport.push_back(z > 0.0 ? 1.0f : 0.0f);
+    y.faceSupport.push_back(z > 0.0 ? 0.0f : 1.0f);
+  }
+  const PartitionResult r = partitionSurface(mesh, {x, y}, withProxies(30));
+  const Partition& p = r.partition;
+  expectValidPartition(p, 0.002);
+  int wrongTransform = 0;
+  for (std::size_t f = 0; f < p.faceProxy.size(); ++f) {
+    const int t = p.faceTransform[f];
+    EXPECT_GE(p.faceSymmetry[f], 0);
+    if (t != 0 && t != p.faceSymmetry[f] + 1) ++wrongTransform;
+  }
+  EXPECT_EQ(wrongTransform, 0);
+  EXPECT_GE(mirrorConsistency(p).mirroredFaceArea, 0.9);
+}
+
 TEST(VsaPartition, IdenticalForAnyThreadCount) {
   const SurfaceMesh mesh = toSurfaceMesh(test::withNormalNoise(test::symmetricBlob(4), 0.002, 9));
   const std::vector<SymmetryPlane> planes{userPlane(Plane(Vec3::UnitX(), 0.0))};
