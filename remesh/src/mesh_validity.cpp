@@ -371,7 +371,7 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
   // Flooded vertices of every patch, for mirror partners on meshes that are symmetric only up to
   // their tessellation (built when first needed).
   std::vector<std::vector<int>> floodedOfPatch;
-  auto nearestFlooded = [&](int patch, const Vec3& target) {
+  auto nearestFlooded = [&](int patch, const Vec3& target, double within) {
     if (floodedOfPatch.empty()) {
       floodedOfPatch.resize(mesh.patches.size());
       for (int v = 0; v < mesh.numVertices(); ++v) {
@@ -379,7 +379,7 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       }
     }
     int best = -1;
-    double bestDistance = std::numeric_limits<double>::infinity();
+    double bestDistance = within * within;
     for (int w : floodedOfPatch[patch]) {
       const double d = (mesh.positions[w] - target).squaredNorm();
       if (points.pointOfVertex[w] < 0 && d < bestDistance) {
@@ -396,7 +396,13 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       const int mirrorPatch = mesh.patches[patch].mirror[k];
       if (mirrorPatch < 0) continue;
       int m = mesh.vertexMirror[k][v];
-      if (m < 0) m = nearestFlooded(mirrorPatch, mesh.reflect(k, mesh.positions[v]));
+      if (m < 0) {
+        // No exact mirror vertex: the nearest free one within half the local edge length.
+        double edges = 0.0;
+        for (int i = mesh.neighborStart[v]; i < mesh.neighborStart[v + 1]; ++i) edges += mesh.neighborLength[i];
+        const int degree = mesh.neighborStart[v + 1] - mesh.neighborStart[v];
+        m = nearestFlooded(mirrorPatch, mesh.reflect(k, mesh.positions[v]), degree > 0 ? 0.5 * edges / degree : 0.0);
+      }
       if (m < 0 || m == v || !labels.flooded[m] || points.pointOfVertex[m] >= 0) continue;
       if (mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[m]]] != mirrorPatch) continue;
       const int q = points.add(m, mesh.reflect(k, mesh.positions[v]), PointKind::kInterior);

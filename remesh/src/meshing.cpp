@@ -85,11 +85,13 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   DualMesh dual;
   bool checkIntersections = options.checkSelfIntersections;
   bool inputChecked = false;
+  // A follower that breaks while its lead does not stops copying the lead.
+  std::vector<char> replayAllowed(mesh.patches.size(), 1);
   for (int round = 0;; ++round) {
     mirrorPartners(mesh, points);
     const VertexLabels labels = labelVertices(mesh, chords, points);
     dual = dualTriangles(mesh, labels);
-    mirrorFollowingPatches(mesh, chords, points, dual);
+    mirrorFollowingPatches(mesh, chords, points, dual, replayAllowed);
     if (options.flipEdges) report.flips += flipEdgesPerPatch(mesh, points, dual);
     report.collapses += collapseDegenerateFaces(mesh, points, dual);
     ValidityCheck check = checkDualMesh(mesh, chords, points, dual, checkIntersections);
@@ -97,6 +99,13 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     if (check.valid()) {
       report.valid = true;
       break;
+    }
+    {
+      std::vector<char> bad(mesh.patches.size(), 0);
+      for (int p : check.badPatches) bad[p] = 1;
+      for (int a = 0; a < static_cast<int>(mesh.patches.size()); ++a)
+        for (int b : mesh.patches[a].mirror)
+          if (b > a && bad[b] && !bad[a]) replayAllowed[a] = 0;
     }
     if (round == 0) {
       report.notes.push_back("dual triangulation needed repair: " + check.summary());

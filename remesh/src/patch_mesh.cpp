@@ -14,48 +14,50 @@
 namespace symremesh {
 namespace {
 
-std::uint64_t edgeKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-
 int findRoot(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
 }
 
-// Vertex at the mirror image of every vertex (or -1), by hashing quantised positions.
+// Vertex at the mirror image of every vertex (or -1), by hashing quantised positions: with cells
+// four tolerances wide, a match lies in the image's cell or its neighbour towards the nearer side
+// along each axis (eight cells).
 std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane& plane,
                                 double tolerance) {
   const double cell = 4.0 * tolerance;
-  auto key = [cell](const Vec3& p, int dx, int dy, int dz) {
-    const auto q = [cell](double x, int d) {
-      return static_cast<std::int64_t>(std::floor(x / cell)) + d;
-    };
-    const std::uint64_t h = static_cast<std::uint64_t>(q(p.x(), dx)) * 73856093ULL ^
-                            static_cast<std::uint64_t>(q(p.y(), dy)) * 19349663ULL ^
-                            static_cast<std::uint64_t>(q(p.z(), dz)) * 83492791ULL;
-    return h;
+  using Cell = std::array<std::int64_t, 3>;
+  auto cellOf = [cell](const Vec3& p) {
+    return Cell{static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                static_cast<std::int64_t>(std::floor(p.y() / cell)),
+                static_cast<std::int64_t>(std::floor(p.z() / cell))};
+  };
+  auto hash = [](const Cell& c) {
+    return static_cast<std::uint64_t>(c[0]) * 73856093ULL ^ static_cast<std::uint64_t>(c[1]) * 19349663ULL ^
+           static_cast<std::uint64_t>(c[2]) * 83492791ULL;
   };
   std::unordered_multimap<std::uint64_t, int> grid;
   grid.reserve(positions.size() * 2);
-  for (int v = 0; v < static_cast<int>(positions.size()); ++v) grid.emplace(key(positions[v], 0, 0, 0), v);
+  for (int v = 0; v < static_cast<int>(positions.size()); ++v) grid.emplace(hash(cellOf(positions[v])), v);
   std::vector<int> mirror(positions.size(), -1);
   for (int v = 0; v < static_cast<int>(positions.size()); ++v) {
     const Vec3 r = plane.reflectPoint(positions[v]);
+    const Cell base = cellOf(r);
+    Cell step{};
+    for (int i = 0; i < 3; ++i) step[i] = r[i] / cell - std::floor(r[i] / cell) < 0.5 ? -1 : 1;
     double best = tolerance;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto range = grid.equal_range(key(r, dx, dy, dz));
-          for (auto it = range.first; it != range.second; ++it) {
-            const double d = (positions[it->second] - r).norm();
-            if (d <= best) {
-              if (d < best || mirror[v] < 0 || it->second < mirror[v]) mirror[v] = it->second;
-              best = d;
-            }
-          }
+    for (int corner = 0; corner < 8; ++corner) {
+      Cell c = base;
+      for (int i = 0; i < 3; ++i)
+        if (corner & (1 << i)) c[i] += step[i];
+      auto range = grid.equal_range(hash(c));
+      for (auto it = range.first; it != range.second; ++it) {
+        const double d = (positions[it->second] - r).norm();
+        if (d < best || (d == best && mirror[v] >= 0 && it->second < mirror[v]) || (d == best && mirror[v] < 0)) {
+          best = d;
+          mirror[v] = it->second;
         }
+      }
+    }
   }
   return mirror;
 }
@@ -66,21 +68,28 @@ PatchMesh buildPatchMesh(const Partition& partition) {
   PatchMesh pm;
   const SurfaceMesh& mesh = partition.split.mesh;
 
-  // Phase 1: arrays (vertex and face order of the mesh's iterators).
-  std::vector<int> vertexIndex(mesh.num_vertices(), -1);
+  // Phase 1: arrays (vertex and face order of the mesh's iterators) and, from the half-edges,
+  // the face across every corner's edge.
+  std::vector<int> vertexIndex(mesh.num_vertices(), -1), faceIndex(mesh.num_faces(), -1);
   for (auto v : mesh.vertices()) {
     vertexIndex[v.idx()] = pm.numVertices();
     pm.positions.push_back(toVec3(mesh.point(v)));
   }
+  for (auto f : mesh.faces()) faceIndex[f.idx()] = static_cast<int>(pm.triangles.size()), pm.triangles.push_back({});
   for (auto f : mesh.faces()) {
-    std::array<int, 3> t{};
+    std::array<int, 3> t{}, across{-1, -1, -1};
     int k = 0;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      if (k < 3) t[k] = vertexIndex[v.idx()];
+    for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      if (k < 3) {
+        t[k] = vertexIndex[mesh.source(h).idx()];
+        const auto g = mesh.face(mesh.opposite(h));
+        across[k] = g == SurfaceMesh::null_face() ? -1 : faceIndex[g.idx()];
+      }
       ++k;
     }
     if (k != 3) throw ProcessingError("meshing needs a triangle mesh");
-    pm.triangles.push_back(t);
+    pm.triangles[faceIndex[f.idx()]] = t;
+    pm.oppositeFace.push_back(across);
   }
   const int nv = pm.numVertices();
   const int nf = pm.numFaces();
@@ -132,18 +141,6 @@ PatchMesh buildPatchMesh(const Partition& partition) {
       if (it != patchOfKey.end()) patch.mirror[k] = it->second;
     }
   }
-
-  // Phase 3: corner adjacency through a directed-edge table.
-  std::unordered_map<std::uint64_t, int> directed;
-  directed.reserve(3 * static_cast<std::size_t>(nf));
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) directed.emplace(edgeKey(pm.triangles[f][k], pm.triangles[f][(k + 1) % 3]), f);
-  pm.oppositeFace.assign(nf, {-1, -1, -1});
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      auto it = directed.find(edgeKey(pm.triangles[f][(k + 1) % 3], pm.triangles[f][k]));
-      if (it != directed.end()) pm.oppositeFace[f][k] = it->second;
-    }
 
   // Phase 4: vertex neighbourhoods (each undirected edge once per endpoint), sorted for determinism.
   std::vector<std::vector<int>> adjacency(nv);

@@ -130,7 +130,7 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
 }
 
 int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
-                           DualMesh& dual) {
+                           DualMesh& dual, const std::vector<char>& allowed) {
   const int np = static_cast<int>(mesh.patches.size());
   // Phase 1: candidate pairs (lead, follower, plane).
   std::vector<int> follower(np, -1), planeOf(np, -1);
@@ -144,7 +144,7 @@ int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const 
     }
   // Phase 2: the chords around a lead must all correspond, point for point.
   std::vector<char> eligible(np, 0);
-  for (int a = 0; a < np; ++a) eligible[a] = follower[a] >= 0;
+  for (int a = 0; a < np; ++a) eligible[a] = follower[a] >= 0 && (allowed.empty() || allowed[a]);
   auto partnerOf = [&](int p, int k) {
     const MeshPoint& point = points.points[p];
     return point.partner >= 0 && point.plane == k ? point.partner : -1;

@@ -16,7 +16,7 @@ struct MeshingOptions {
   bool dihedralWeight = true;  // weight the split distance by sin of the dihedral angle
   bool flipEdges = true;       // per-proxy edge flips after the dual triangulation
   bool planeAnchors = true;    // split vertices on a plane between two patches become anchors (§3.5)
-  double anchorMatchDistance = 0.05;  // max distance of a corresponding anchor from the reflected
+  double anchorMatchDistance = 0.01;  // max distance of a corresponding anchor from the reflected
                                       // one, fraction of the bounding-box diagonal
   int maxRepairRounds = 60;    // validity repair rounds before falling back to the input mesh
   bool checkSelfIntersections = true;  // CGAL PMP self-intersection test of the output

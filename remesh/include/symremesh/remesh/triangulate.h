@@ -48,8 +48,9 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels);
 // Replaces the triangles of every following patch (the higher index of a mirror pair) by the
 // mirror images of its leading patch's triangles, where the pair's chords and points all
 // correspond: the output is then exactly symmetric there even where the two halves of the mesh
-// are tessellated differently. Returns the number of patches replayed.
+// are tessellated differently. `allowed` (per lead patch, empty = all) switches pairs off.
+// Returns the number of patches replayed.
 int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
-                           DualMesh& dual);
+                           DualMesh& dual, const std::vector<char>& allowed = {});
 
 }  // namespace symremesh
