@@ -63,6 +63,7 @@ constexpr std::uint64_t kSurfaceSeed = 0x5EED0002;
 constexpr double kGridSamplesPerVoxelArea = 4.0;  // splat density at the finest level
 constexpr int kQueryStride = 8;                   // ISP reflects every 8th surface sample
 constexpr double kDuplicateAngle = 3.0 * 3.14159265358979323846 / 180.0;  // after refinement
+constexpr double kPartAreaFraction = 0.15;  // parts this large get their own candidates
 constexpr double kDuplicateOffset = 0.02;                                  // fraction of diagonal
 
 class StageClock {
@@ -81,6 +82,31 @@ class StageClock {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Parts: connected components by shared vertex indices (union-find). Returns each face's part.
+std::vector<int> faceParts(const IndexedMesh& mesh, int& count) {
+  std::vector<int> parent(mesh.numVertices());
+  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = static_cast<int>(v);
+  auto find = [&parent](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto& t : mesh.triangles) {
+    for (int k = 1; k < 3; ++k) {
+      const int a = find(t[0]), b = find(t[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<int> label(mesh.numVertices(), -1);
+  std::vector<int> part(mesh.numFaces());
+  count = 0;
+  for (std::size_t f = 0; f < mesh.numFaces(); ++f) {
+    const int root = find(mesh.triangles[f][0]);
+    if (label[root] < 0) label[root] = count++;
+    part[f] = label[root];
+  }
+  return part;
 }
 
 // Grid sizes: the coarse level, then gridSize when it is finer.
@@ -169,6 +195,53 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
   const std::vector<TransformMaximum> maxima =
       findPrincipalPlanes(hemisphere, coarseValues, coarse.numOffsets(),
                           hemisphereSpacing(options.coarseDirections), maximaOptions);
+  std::vector<Plane> starts;
+  for (const TransformMaximum& m : maxima) {
+    const Vec3& normal = hemisphere[m.direction];
+    starts.emplace_back(normal, normal.dot(center) + coarse.relativeOffset(m.offset));
+  }
+
+  // Phase 3b: parts. A part's own symmetry is rarely a maximum of the whole shape's transform
+  // (measured on two differently symmetric parts side by side: tilting the second part's plane by
+  // 6 degrees raises S from 0.49 to 0.58, the global transform mixes the parts), so every part
+  // holding at least kPartAreaFraction of the area, when there are two or more, adds the maxima
+  // of its own coarse transform. Soups (no shared vertices) have no such parts and pay nothing.
+  int partCount = 0;
+  const std::vector<int> part = faceParts(mesh, partCount);
+  std::vector<double> partArea(partCount, 0.0);
+  for (std::size_t f = 0; f < mesh.numFaces(); ++f) partArea[part[f]] += triangleArea(mesh, f);
+  std::vector<int> bigParts;
+  for (int p = 0; p < partCount; ++p) {
+    if (partArea[p] >= kPartAreaFraction * area) bigParts.push_back(p);
+  }
+  if (bigParts.size() >= 2) {
+    for (int p : bigParts) {
+      SurfaceSamples own;
+      for (std::size_t s = 0; s < gridSamples.points.size(); ++s) {
+        if (part[gridSamples.faces[s]] == p) own.points.push_back(gridSamples.points[s]);
+      }
+      if (own.points.empty()) continue;
+      const BoundingBox partBox = boundingBox(own.points);
+      const Vec3 partCenter = partBox.center();
+      double partRadius = 0.0;
+      for (const Vec3& q : own.points) partRadius = std::max(partRadius, (q - partCenter).norm());
+      if (!(partRadius > 0.0)) continue;
+      GridFunctionOptions gridOptions;
+      gridOptions.gridSize = sizes.front();
+      gridOptions.sigmaVoxels = options.sigmaVoxels;
+      const GridFunction g = computeGridFunction(own, partCenter, partRadius, gridOptions);
+      const SymmetryTransform t(g);
+      const std::vector<float> values = t.evaluate(hemisphere, options.coarseLineStride);
+      PrincipalPlanesOptions partOptions = maximaOptions;
+      partOptions.maxCandidates = options.candidatesPerPlane;
+      for (const TransformMaximum& m : findPrincipalPlanes(hemisphere, values, t.numOffsets(),
+                                                           hemisphereSpacing(options.coarseDirections),
+                                                           partOptions)) {
+        const Vec3& normal = hemisphere[m.direction];
+        starts.emplace_back(normal, normal.dot(partCenter) + t.relativeOffset(m.offset));
+      }
+    }
+  }
   reportProgress(progress, "maxima", 1.0);
   clock.lap("maxima");
 
@@ -184,11 +257,9 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
     queries.faces.push_back(surface.faces[s]);
   }
   // Candidates are independent: refined in parallel, each by a pure function of its start.
-  std::vector<RefinedPlane> refined(maxima.size());
-  parallelFor(maxima.size(), [&](std::size_t ci) {
-    const Vec3& normal = hemisphere[maxima[ci].direction];
-    const Plane start(normal, normal.dot(center) + coarse.relativeOffset(maxima[ci].offset));
-    refined[ci] = refinePlane(start, queries, index, surface.normals, surface.areaPerSample,
+  std::vector<RefinedPlane> refined(starts.size());
+  parallelFor(starts.size(), [&](std::size_t ci) {
+    refined[ci] = refinePlane(starts[ci], queries, index, surface.normals, surface.areaPerSample,
                               diagonal, RefinementOptions{});
     refined[ci].plane = refined[ci].plane.canonical();
   }, 1);

@@ -124,7 +124,7 @@ TEST(Detect, SamePlanesForAnyThreadCount) {
   }
 }
 
-TEST(Detect, DISABLED_TwoDifferentlySymmetricPartsBothFound) {
+TEST(Detect, TwoDifferentlySymmetricPartsBothFound) {
   const test::MirrorSymmetricShape a(31), b(32);
   test::RigidMotion place;
   place.rotation = Eigen::AngleAxisd(1.1, Vec3(0.2, 0.7, 0.4).normalized()).toRotationMatrix();
