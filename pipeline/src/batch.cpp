@@ -41,6 +41,7 @@ nlohmann::json itemSummary(const nlohmann::json& report) {
     s["manifold"] = e["result"]["manifold"];
     s["closed"] = e["result"]["closed"];
     s["self_intersecting"] = e["result"]["self_intersecting"];
+    s["input_self_intersecting"] = e["original"]["self_intersecting"];
   }
   if (report.contains("meshing")) s["valid"] = report["meshing"]["valid"];
   return s;

@@ -211,7 +211,7 @@ EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
   EvaluateResult r;
   r.diagonal = boundingBox(original.positions).diagonal();
   if (!(r.diagonal > 0.0)) throw InputError("original mesh has zero extent");
-  r.original = meshStats(original, false);
+  r.original = meshStats(original, options.selfIntersections);
   r.result = meshStats(result, options.selfIntersections);
 
   const std::vector<Vec3> sa = sampleSurface(original, options.samples, options.seed);
