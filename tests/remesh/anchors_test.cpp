@@ -97,7 +97,7 @@ TEST(Anchors, PlaneVerticesBetweenPatchesBecomeAnchors) {
     }
   }
   EXPECT_GT(planeAnchors, 0);
-  EXPECT_GT(with.points.size(), without.points.size() - 1);
+  EXPECT_GT(with.points.size(), without.points.size());
 }
 
 TEST(Chords, ChordsRunBetweenAnchorsAlongBoundaries) {

@@ -15,7 +15,11 @@ struct MeshingOptions {
   double chordError = 0.2;     // secondary point split threshold, relative to the chord length
   bool dihedralWeight = true;  // weight the split distance by sin of the dihedral angle
   bool flipEdges = true;       // per-proxy edge flips after the dual triangulation
-  bool planeAnchors = true;    // split vertices on a plane between two patches become anchors (§3.5)
+  bool planeAnchors = false;   // every split vertex on a plane between two patches becomes an
+                               // anchor (§3.5). Off: the chord along the plane already lies in
+                               // it and its points are their own mirror images; on, the dense
+                               // anchors along the plane give slivers (bunny: 5,767 faces at 50
+                               // proxies instead of 779)
   double anchorMatchDistance = 0.01;  // max distance of a corresponding anchor from the reflected
                                       // one, fraction of the bounding-box diagonal
   int maxRepairRounds = 60;    // validity repair rounds before falling back to the input mesh
