@@ -47,6 +47,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <sys/resource.h>
+
 using namespace symremesh;
 
 namespace {
@@ -330,7 +332,31 @@ std::string readFirstMatch(const std::string& file, const std::string& key) {
   return "unknown";
 }
 
-std::string machineDescription(int threads) {
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string load1, load5;
+  in >> load1 >> load5;
+  return load1 + " / " + load5;
+}
+
+// User + system CPU seconds of this process so far.
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec + usage.ru_stime.tv_sec +
+         1e-6 * usage.ru_stime.tv_usec;
+}
+
+// What the run got of the machine: with nothing else running, CPU / wall is between 1 (CGAL,
+// sequential) and the thread count (ours); much less means other work shared the cores.
+struct RunLoad {
+  std::string loadAtStart;
+  std::string loadAtEnd;
+  double wallSeconds = 0.0;
+  double cpuSeconds = 0.0;
+};
+
+std::string machineDescription(int threads, const RunLoad& load) {
   std::ostringstream s;
   const std::string memKb = readFirstMatch("/proc/meminfo", "MemTotal");
   double memGb = 0.0;
@@ -339,14 +365,14 @@ std::string machineDescription(int threads) {
   std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  std::ifstream loadFile("/proc/loadavg");
-  std::string load1, load5;
-  loadFile >> load1 >> load5;
   s << "- CPU: " << readFirstMatch("/proc/cpuinfo", "model name") << ", " << hardwareThreads()
     << " hardware threads (ours used " << (threads > 0 ? threads : hardwareThreads())
     << ", CGAL VSA runs sequentially)\n";
-  s << "- memory: " << format("%.1f", memGb) << " GB; load average at start " << load1 << " / "
-    << load5 << " (1 / 5 min; the machine is shared)\n";
+  s << "- memory: " << format("%.1f", memGb) << " GB; load average (1 / 5 min) " << load.loadAtStart
+    << " at the start, " << load.loadAtEnd << " at the end (the machine is shared); this run used "
+    << format("%.0f", load.cpuSeconds) << " CPU s in " << format("%.0f", load.wallSeconds)
+    << " wall s (CPU / wall " << format("%.2f", load.cpuSeconds / std::max(load.wallSeconds, 1e-9))
+    << "; about 1 … " << hardwareThreads() << " when the machine is otherwise idle)\n";
   s << "- date: " << date << "; compiler: " << __VERSION__ << "; CGAL " << CGAL_VERSION_STR << "\n";
   return s.str();
 }
@@ -394,10 +420,10 @@ std::string qualityCells(const MethodFigures& m) {
 }
 
 std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
-                     const std::string& command) {
+                     const std::string& command, const RunLoad& load) {
   std::ostringstream s;
   s << "### Table 1: proxy growing beside the paper and CGAL 5.5 VSA\n\n";
-  s << machineDescription(o.threads);
+  s << machineDescription(o.threads, load);
   s << "- command: `" << command << "`\n";
   s << "- " << o.iterations << " Lloyd iterations on both sides, " << o.maxPlanes
     << " detected plane(s) max, median of " << o.runs << " run(s); times in seconds\n\n";
@@ -523,11 +549,17 @@ int main(int argc, char** argv) {
     }
 
     // Phase 2: measure every row.
+    RunLoad load;
+    load.loadAtStart = loadAverage();
+    const auto start = Clock::now();
     std::vector<RowResult> rows;
     for (const RowSpec& spec : specs) rows.push_back(measureRow(spec, o));
+    load.wallSeconds = secondsSince(start);
+    load.cpuSeconds = processCpuSeconds();
+    load.loadAtEnd = loadAverage();
 
     // Phase 3: print (and write) the tables.
-    const std::string text = markdown(rows, o, command);
+    const std::string text = markdown(rows, o, command, load);
     std::cout << text << std::flush;
     if (!o.out.empty()) {
       std::ofstream out(o.out);
