@@ -128,7 +128,8 @@ Planted plantedCase(const std::string& kind, std::uint64_t seed) {
 }
 
 void sweepSection(const std::vector<int>& grids, int seeds) {
-  std::printf("== grid sweep: exact mirror-symmetric meshes (20,480 faces), %d seeds, random motion ==\n", seeds);
+  std::printf("== grid sweep: exact mirror-symmetric meshes (20,480 faces), %d seeds, random motion;\n"
+              "   coarse level = grid / 2 (at least 24) ==\n", seeds);
   std::printf("  grid   median time   median angle   max angle   median offset   max offset\n");
   for (int grid : grids) {
     std::vector<double> times, angles, offsets;
@@ -136,7 +137,7 @@ void sweepSection(const std::vector<int>& grids, int seeds) {
       const Planted c = plantedCase("exact", 1000 + s);
       DetectOptions options;
       options.gridSize = grid;
-      options.coarseGridSize = std::min(64, grid);
+      options.coarseGridSize = std::max(24, grid / 2);  // the whole search scales with the grid
       const auto start = std::chrono::steady_clock::now();
       const DetectResult r = detectSymmetries(c.mesh, options);
       times.push_back(seconds(start));

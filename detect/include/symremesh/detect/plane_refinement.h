@@ -19,7 +19,7 @@
 namespace symremesh {
 
 struct RefinementOptions {
-  int maxIterations = 30;          // match/solve rounds (>= 1)
+  int maxIterations = 60;          // match/solve rounds (>= 1)
   double angleTolerance = 1e-4;    // converged when the normal turns less than this, radians
   double offsetTolerance = 1e-5;   // ... and the offset moves less than this, fraction of diagonal
   double initialBound = 0.04;      // robust residual bound tau at the start, fraction of diagonal
