@@ -1,4 +1,4 @@
-// Proxy fitting (paper §3.2, step 2; Cohen-Steiner et al. 2004 §4.2): for L2,1 the optimal normal
+// Proxy fitting (paper §3.2, step 2; Cohen-Steiner et al. 2004): for L2,1 the optimal normal
 // is the normalised area-weighted normal sum and the centre is bookkeeping (the area-weighted
 // centroid); the combined metric's position term is minimised by that same centroid, so one closed
 // form serves every α. Patches enter mapped into the proxy frame by their transforms.

@@ -17,7 +17,7 @@
 //   not one the face may use): every face of every seeded component is labelled.
 // - The metric's optimal proxy is closed form (proxy_fit.h), so a refit never raises the energy;
 //   the flood may, so an iteration that raises it is undone (the "error stops dropping" stop).
-// - Teleportation (VSA §5.3, §3.2 "individual patches ... to be deleted") works on proxy moments:
+// - Teleportation (VSA's, plus §3.2: "individual patches ... to be deleted") works on proxy moments:
 //   merge costs and patch-deletion costs are O(1) per candidate, evaluated in parallel.
 // Everything runs serially or with the core parallel helper over fixed chunks: identical results
 // for any thread count.
