@@ -1,11 +1,12 @@
 // detectSymmetries: the whole detect stage in one call (Golovinskiy et al. 2007 §3.1 on top of
 // Podolak et al. 2006; REFERENCE.md §1). Phases, each timed:
-//   voxelise  area-uniform samples -> grid functions at every level (coarse ... gridSize)
+//   voxelise  area-uniform samples -> grid functions at the coarse level and at gridSize
 //   transform S over the whole hemisphere at the coarse level (FFT self-convolution per direction)
-//   maxima    local maxima with wrap + NMS -> candidates; then, level by level, a cap of directions
-//             around each candidate is evaluated at the finer grid (the fine work is spent there)
-//   refine    ISP on each candidate, duplicates merged after refinement, score = S at the finest
-//             grid at the refined plane, sorted by score
+//   maxima    local maxima with wrap + NMS -> candidates, plus the maxima of each large part's own
+//             coarse transform when the mesh has several large parts
+//   refine    ISP on each candidate (sub-voxel accuracy), duplicates merged after refinement, the
+//             best-supported kept, score = S at gridSize for the refined plane (the fine grid's
+//             work is spent only there), sorted by score
 //   support   per-face and total support of the kept planes
 #include "symremesh/detect/detect.h"
 

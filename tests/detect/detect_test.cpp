@@ -67,7 +67,13 @@ TEST(Detect, ResultContract) {
   DetectOptions o = fastOptions();
   o.maxPlanes = 3;
   o.keepTransform = true;
-  const DetectResult r = detectSymmetries(mesh, o);
+  std::vector<std::string> reported;
+  const DetectResult r = detectSymmetries(mesh, o, [&reported](std::string_view stage, double f) {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+    if (reported.empty() || reported.back() != stage) reported.emplace_back(stage);
+  });
+  EXPECT_EQ(reported, (std::vector<std::string>{"voxelise", "transform", "maxima", "refine", "support"}));
   ASSERT_FALSE(r.planes.empty());
   EXPECT_LE(r.planes.size(), 3u);
   for (std::size_t i = 0; i < r.planes.size(); ++i) {
