@@ -72,7 +72,7 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
 
 void addDetectOptions(CLI::App* cmd, DetectOptions& d) {
   cmd->add_option("--grid", d.gridSize, "grid size N of the N^3 symmetry transform")
-      ->check(CLI::Range(16, 512))->capture_default_str();
+      ->check(CLI::Range(32, 512))->capture_default_str();
   cmd->add_option("--max-planes", d.maxPlanes, "maximum number of principal planes")
       ->check(CLI::Range(1, 64))->capture_default_str();
 }
