@@ -67,24 +67,6 @@ constexpr double kDuplicateAngle = 3.0 * 3.14159265358979323846 / 180.0;  // aft
 constexpr double kPartAreaFraction = 0.15;  // parts this large get their own candidates
 constexpr double kDuplicateOffset = 0.02;                                  // fraction of diagonal
 
-class StageClock {
- public:
-  explicit StageClock(std::vector<StageTiming>& timings) : timings_(timings) {}
-  void lap(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    timings_.push_back({stage, std::chrono::duration<double>(now - last_).count()});
-    last_ = now;
-  }
-
- private:
-  std::vector<StageTiming>& timings_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // Parts: connected components by shared vertex indices (union-find). Returns each face's part.
 std::vector<int> faceParts(const IndexedMesh& mesh, int& count) {
   std::vector<int> parent(mesh.numVertices());

@@ -22,10 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 void checkOutputs(const RunOptions& o) {
   std::vector<std::string> outputs;
   if (o.remesh) {

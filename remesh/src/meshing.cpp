@@ -16,20 +16,6 @@
 namespace symremesh {
 namespace {
 
-class StageClock {
- public:
-  explicit StageClock(std::vector<StageTiming>& timings) : timings_(timings) {}
-  void lap(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    timings_.push_back({stage, std::chrono::duration<double>(now - last_).count()});
-    last_ = now;
-  }
-
- private:
-  std::vector<StageTiming>& timings_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
 SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
   IndexedMesh out;
   std::vector<int> index(points.size(), -1);
