@@ -47,27 +47,6 @@ double median(std::vector<double> v) {
   return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
-// Midpoint subdivision: every triangle into four.
-IndexedMesh subdivide(const IndexedMesh& in) {
-  IndexedMesh out;
-  out.positions = in.positions;
-  std::map<std::pair<int, int>, int> mid;
-  auto midpoint = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
-    const auto it = mid.find(key);
-    if (it != mid.end()) return it->second;
-    out.positions.push_back(0.5 * (in.positions[a] + in.positions[b]));
-    return mid[key] = static_cast<int>(out.positions.size()) - 1;
-  };
-  for (const auto& t : in.triangles) {
-    const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
-    out.triangles.push_back({t[0], ab, ca});
-    out.triangles.push_back({ab, t[1], bc});
-    out.triangles.push_back({ca, bc, t[2]});
-    out.triangles.push_back({ab, bc, ca});
-  }
-  return out;
-}
 
 // ---- brute-force mirror plane search ----
 class PlaneSearch {
@@ -281,7 +260,7 @@ int main(int argc, char** argv) {
       IndexedMesh base = toIndexedMesh(mesh);
       // Coarser than the input: not available; start from the input and subdivide.
       meshes.push_back(base);
-      while (meshes.back().numFaces() * 4 <= maxFaces) meshes.push_back(subdivide(meshes.back()));
+      while (meshes.back().numFaces() * 4 <= maxFaces) meshes.push_back(subdivideMidpoint(meshes.back()));
       for (const IndexedMesh& m : meshes) {
         const SurfaceMesh sm = toSurfaceMesh(m);
         const int r = m.numFaces() > 500000 ? 3 : repeat;

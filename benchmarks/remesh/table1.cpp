@@ -99,29 +99,6 @@ std::vector<RowSpec> table1Rows() {
   };
 }
 
-// 1-to-4 midpoint subdivision (keeps a manifold mesh manifold and its orientation).
-IndexedMesh subdivide(const IndexedMesh& in) {
-  IndexedMesh out;
-  out.positions = in.positions;
-  out.triangles.reserve(4 * in.numFaces());
-  std::unordered_map<std::uint64_t, int> midpoints;
-  midpoints.reserve(2 * in.numFaces());
-  auto midpoint = [&](int a, int b) {
-    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-                              static_cast<std::uint32_t>(std::max(a, b));
-    const auto [it, inserted] = midpoints.try_emplace(key, static_cast<int>(out.positions.size()));
-    if (inserted) out.positions.push_back(0.5 * (in.positions[a] + in.positions[b]));
-    return it->second;
-  };
-  for (const auto& t : in.triangles) {
-    const int ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
-    out.triangles.push_back({t[0], ab, ca});
-    out.triangles.push_back({ab, t[1], bc});
-    out.triangles.push_back({ca, bc, t[2]});
-    out.triangles.push_back({ab, bc, ca});
-  }
-  return out;
-}
 
 // ---- CGAL 5.5 VSA, the baseline ----
 
@@ -248,7 +225,7 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
     if (spec.subdivisions == 0) {
       mesh = repaired.mesh;
     } else {
-      for (int i = 0; i < spec.subdivisions; ++i) input = subdivide(input);
+      for (int i = 0; i < spec.subdivisions; ++i) input = subdivideMidpoint(input);
       mesh = toSurfaceMesh(input);
     }
   } catch (const Error& e) {

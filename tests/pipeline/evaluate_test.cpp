@@ -68,3 +68,16 @@ TEST(Evaluate, DetectsSelfIntersections) {
   EXPECT_TRUE(*s.selfIntersecting);
   EXPECT_EQ(s.components, 2);
 }
+
+TEST(Evaluate, MidpointSubdivisionKeepsSurfaceAndTopology) {
+  const IndexedMesh m = test::icosphere(2);
+  const IndexedMesh s = subdivideMidpoint(m);
+  EXPECT_EQ(s.numFaces(), 4 * m.numFaces());
+  EXPECT_NEAR(surfaceArea(s), surfaceArea(m), 1e-12 * surfaceArea(m));
+  const MeshStats stats = meshStats(s, false);
+  EXPECT_TRUE(stats.oriented);
+  EXPECT_TRUE(stats.closed);
+  EXPECT_EQ(stats.vertices, static_cast<long>(m.numVertices() + 3 * m.numFaces() / 2));
+  const EvaluateResult r = evaluate(m, s, {}, EvaluateOptions{});
+  EXPECT_LT(r.hausdorff, 1e-12);
+}

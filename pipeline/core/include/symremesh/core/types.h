@@ -42,4 +42,8 @@ double triangleArea(const IndexedMesh& mesh, std::size_t f);
 // Total surface area.
 double surfaceArea(const IndexedMesh& mesh);
 
+// 1-to-4 midpoint subdivision: 4x the faces, the same surface, manifoldness and orientation kept
+// (the benchmarks' way to make 600K ... 1M-face meshes from the shared ones).
+IndexedMesh subdivideMidpoint(const IndexedMesh& mesh);
+
 }  // namespace symremesh
