@@ -18,16 +18,21 @@ void putNumber(std::ostream& out, double v) {
   out.write(buf, ptr - buf);
 }
 
+// "x y z\n" with shortest round-trip numbers.
+void putPoint(std::ostream& out, const Vec3& p) {
+  putNumber(out, p.x());
+  out << ' ';
+  putNumber(out, p.y());
+  out << ' ';
+  putNumber(out, p.z());
+  out << '\n';
+}
+
 void writeObj(std::ostream& out, const IndexedMesh& mesh) {
   out << "# written by symremesh\n";
   for (const Vec3& p : mesh.positions) {
     out << "v ";
-    putNumber(out, p.x());
-    out << ' ';
-    putNumber(out, p.y());
-    out << ' ';
-    putNumber(out, p.z());
-    out << '\n';
+    putPoint(out, p);
   }
   for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
 }
@@ -35,12 +40,7 @@ void writeObj(std::ostream& out, const IndexedMesh& mesh) {
 void writeOff(std::ostream& out, const IndexedMesh& mesh) {
   out << "OFF\n" << mesh.numVertices() << ' ' << mesh.numFaces() << " 0\n";
   for (const Vec3& p : mesh.positions) {
-    putNumber(out, p.x());
-    out << ' ';
-    putNumber(out, p.y());
-    out << ' ';
-    putNumber(out, p.z());
-    out << '\n';
+    putPoint(out, p);
   }
   for (const auto& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
 }
