@@ -131,6 +131,26 @@ PatchMesh buildPatchMesh(const Partition& partition) {
   for (int f = 0; f < nf; ++f) {
     pm.facePatch[f] = patchOfKey.at(static_cast<long>(partition.faceProxy[f]) * nt + partition.faceTransform[f]);
   }
+  // Each patch plane passes through its own area centroid: the proxy fixes the normal, but the
+  // patches of a symmetric proxy on a mesh that is symmetric only approximately lie at slightly
+  // different offsets, and a shared offset would pull every anchor of both off the surface by half
+  // the difference. (A one-patch proxy's fitted center is already its centroid.)
+  {
+    std::vector<double> area(pm.patches.size(), 0.0);
+    std::vector<Vec3> moment(pm.patches.size(), Vec3::Zero());
+    for (int f = 0; f < nf; ++f) {
+      const auto& t = pm.triangles[f];
+      const Vec3& a = pm.positions[t[0]];
+      const Vec3& b = pm.positions[t[1]];
+      const Vec3& c = pm.positions[t[2]];
+      const double w = 0.5 * (b - a).cross(c - a).norm();
+      area[pm.facePatch[f]] += w;
+      moment[pm.facePatch[f]] += w * (a + b + c) / 3.0;
+    }
+    for (std::size_t i = 0; i < pm.patches.size(); ++i) {
+      if (area[i] > 0.0) pm.patches[i].center = moment[i] / area[i];
+    }
+  }
   // The mirror of (P, 0) in plane k is (P, k + 1) and back; other transforms have none.
   for (Patch& patch : pm.patches) {
     patch.mirror.assign(pm.planes.size(), -1);

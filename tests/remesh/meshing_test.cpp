@@ -162,6 +162,30 @@ TEST(RemeshSurface, SymmetricBlobGivesValidSymmetricOutput) {
   EXPECT_FALSE(r.timings.empty());
 }
 
+// A real head, symmetric only approximately: the patches of a symmetric proxy keep their own
+// offsets, so symmetric mode is about as close to the input as plain mode (before patch planes
+// went through their own centroids, the decimated Max Planck at 600 proxies had twice the RMSD).
+TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "max-planck-decimated.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  SymmetryPlane plane;  // the plane symremesh detect finds on this mesh
+  plane.plane = Plane(Vec3(0.99995498, -0.00880215, -0.00354486).normalized(), 27.9071146);
+  EvaluateOptions fast;
+  fast.samples = 30000;
+  fast.selfIntersections = false;
+  const IndexedMesh input = toIndexedMesh(repaired.mesh);
+  RemeshOptions options;
+  options.partition.proxies = underSanitizer() ? 100 : 600;
+  options.partition.iterations = underSanitizer() ? 3 : 15;
+  const RemeshResult plain = remeshSurface(repaired.mesh, {}, options);
+  const RemeshResult symmetric = remeshSurface(repaired.mesh, {plane}, options);
+  ASSERT_TRUE(plain.meshing.valid && symmetric.meshing.valid);
+  EXPECT_FALSE(symmetric.meshing.fellBackToInput);
+  const double plainError = evaluate(input, toIndexedMesh(plain.mesh), {}, fast).rmsd;
+  const double symmetricError = evaluate(input, toIndexedMesh(symmetric.mesh), {}, fast).rmsd;
+  EXPECT_LE(symmetricError, 1.25 * plainError) << plainError;
+}
+
 TEST(RemeshSurface, PlainModeOnARealMesh) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "bunny-small.off");
   const RepairResult repaired = repairMesh(readMeshFile(path));

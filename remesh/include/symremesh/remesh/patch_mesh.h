@@ -12,12 +12,12 @@
 
 namespace symremesh {
 
-// One patch: the faces of `proxy` labelled with `transform`; its plane in mesh coordinates is
-// T_transform applied to the proxy's plane.
+// One patch: the faces of `proxy` labelled with `transform`; its plane in mesh coordinates has
+// the proxy's normal mapped by T_transform and passes through the patch's own area centroid.
 struct Patch {
   int proxy = 0;
   int transform = 0;
-  Vec3 center = Vec3::Zero();   // a point of the patch plane, mesh coordinates
+  Vec3 center = Vec3::Zero();   // the patch's area centroid (on its plane), mesh coordinates
   Vec3 normal = Vec3::UnitZ();  // unit normal of the patch plane, mesh coordinates
   std::vector<int> mirror;      // per plane: the patch its faces reflect onto, or -1
 
