@@ -284,7 +284,11 @@ void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedra
     // Phase 2b: recursive split of a leading chord.
     double weight = 1.0;
     if (dihedralWeight && chord.right >= 0) {
-      weight = mesh.patches[chord.left].normal.cross(mesh.patches[chord.right].normal).norm();
+      // sin of the dihedral bend, and full weight past 90 degrees: a fold (a thin ear, normals
+      // nearly opposite) must split like a crease, not like a flat continuation.
+      const Vec3& nl = mesh.patches[chord.left].normal;
+      const Vec3& nr = mesh.patches[chord.right].normal;
+      weight = nl.dot(nr) < 0.0 ? 1.0 : nl.cross(nr).norm();
     }
     if (chord.closed()) {
       int farthest = 1;

@@ -39,7 +39,8 @@ std::string ValidityCheck::summary() const {
   std::ostringstream s;
   s << nonManifoldEdges << " non-manifold edges, " << nonManifoldVertices << " non-manifold vertices, "
     << wrongBorderEdges << " wrong border edges, " << topologyMismatches << " topology mismatches, "
-    << degenerateFaces << " degenerate faces, " << selfIntersections << " self-intersections";
+    << degenerateFaces << " degenerate faces, " << folds << " folds, " << selfIntersections
+    << " self-intersections";
   return s.str();
 }
 
@@ -153,6 +154,13 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
       check.degenerateFaces += 1;
       badFace[f] = 1;
     }
+  }
+
+  // Phase 3b: folds (dropped bubbles): both patches are refined where the fold lies.
+  for (std::size_t i = 0; i < dual.folds.size(); ++i) {
+    check.folds += 1;
+    for (int patch : dual.foldPatches[i]) badPatches.insert(patch);
+    for (int p : dual.folds[i]) badPoints.insert(p);
   }
 
   // Phase 4: per input component one output piece with the same Euler characteristic.

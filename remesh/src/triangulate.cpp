@@ -122,7 +122,14 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
   for (const auto& [key, candidates] : byKey) {
     bool positive = false, negative = false;
     for (const Candidate& c : candidates) (c.orientation > 0 ? positive : negative) = true;
-    if (positive && negative) continue;
+    if (positive && negative) {
+      const auto other = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) {
+        return c.orientation != candidates.front().orientation;
+      });
+      out.folds.push_back(key);
+      out.foldPatches.push_back({candidates.front().patch, other->patch});
+      continue;
+    }
     out.faces.push_back(candidates.front().face);
     out.facePatch.push_back(candidates.front().patch);
   }
@@ -185,6 +192,12 @@ int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const 
   if (replayed == 0) return 0;
   DualMesh out;
   out.mergedInto = dual.mergedInto;
+  for (std::size_t i = 0; i < dual.folds.size(); ++i) {
+    const auto [p, q] = dual.foldPatches[i];
+    if (replaced[p] || replaced[q]) continue;  // the follower's folds are gone with its triangles
+    out.folds.push_back(dual.folds[i]);
+    out.foldPatches.push_back(dual.foldPatches[i]);
+  }
   for (std::size_t f = 0; f < dual.faces.size(); ++f) {
     const int a = dual.facePatch[f];
     if (replaced[a]) continue;

@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 namespace symremesh::test {
 namespace {
 
@@ -92,6 +95,34 @@ TEST(Validity, DetectsBrokenDualsAndAcceptsTheInput) {
   EXPECT_GT(checkDualMesh(s.mesh, s.chords, s.points, flat).degenerateFaces, 0);
 }
 
+// A triangle that two patches both produce with opposite orientations is dropped from the dual
+// but reported as a fold, with its patches and points, so the repair refines it.
+TEST(Validity, FoldsAreReportedWithTheirPatches) {
+  Stages s = pointsOf(clusteredPartition(symmetricBlob(3), 12, kPlaneX));
+  const VertexLabels labels = labelVertices(s.mesh, s.chords, s.points);
+  const DualMesh dual = dualTriangles(s.mesh, labels);
+  ASSERT_FALSE(dual.folds.empty());
+  ASSERT_EQ(dual.folds.size(), dual.foldPatches.size());
+  std::set<std::array<int, 3>> kept;
+  for (auto t : dual.faces) {
+    std::sort(t.begin(), t.end());
+    kept.insert(t);
+  }
+  const ValidityCheck check = checkDualMesh(s.mesh, s.chords, s.points, dual);
+  EXPECT_EQ(check.folds, static_cast<int>(dual.folds.size()));
+  EXPECT_FALSE(check.valid());
+  for (std::size_t i = 0; i < dual.folds.size(); ++i) {
+    EXPECT_EQ(kept.count(dual.folds[i]), 0u);  // dropped from the faces
+    EXPECT_NE(dual.foldPatches[i][0], dual.foldPatches[i][1]);
+    for (int patch : dual.foldPatches[i])
+      EXPECT_TRUE(std::binary_search(check.badPatches.begin(), check.badPatches.end(), patch));
+    for (int p : dual.folds[i])
+      EXPECT_TRUE(std::binary_search(check.badPoints.begin(), check.badPoints.end(), p));
+  }
+  RepairState state;
+  EXPECT_GT(repairAtDefects(s.mesh, labels, check, s.chords, s.points, state), 0);
+}
+
 TEST(Validity, RepairAddsPointsInBrokenPatches) {
   Stages s = pointsOf(clusteredPartition(symmetricBlob(3), 1, std::nullopt));
   const VertexLabels labels = labelVertices(s.mesh, s.chords, s.points);
@@ -114,7 +145,14 @@ TEST(EdgeFlips, FlipsKeepFaceCountAndPatches) {
   for (int p : dual.facePatch) facesPerPatch[p] += 1;
   for (int p : before.facePatch) facesPerPatchBefore[p] += 1;
   EXPECT_EQ(facesPerPatch, facesPerPatchBefore);
-  EXPECT_TRUE(checkDualMesh(s.mesh, s.chords, s.points, dual).valid());
+  // Flips add no defect. (The raw dual of this coarse blob has folds, which only the repair
+  // removes; flips neither add nor remove those, since the folded triangles are not in the dual.)
+  const ValidityCheck check = checkDualMesh(s.mesh, s.chords, s.points, dual);
+  const ValidityCheck unflipped = checkDualMesh(s.mesh, s.chords, s.points, before);
+  ValidityCheck noFolds = check;
+  noFolds.folds = 0;
+  EXPECT_TRUE(noFolds.valid()) << check.summary();
+  EXPECT_EQ(check.folds, unflipped.folds);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ struct ValidityCheck {
   int wrongBorderEdges = 0;    // border edge not on a mesh border, or a mesh border edge missing
   int topologyMismatches = 0;  // components split, merged, lost or with another Euler characteristic
   int degenerateFaces = 0;
+  int folds = 0;               // triangles two patches produced with opposite orientations
   int selfIntersections = 0;   // intersecting face pairs
   std::vector<int> badPatches; // sorted, unique
   std::vector<int> badPoints;  // sorted, unique
@@ -31,7 +32,7 @@ struct ValidityCheck {
 
   bool valid() const {
     return nonManifoldEdges == 0 && nonManifoldVertices == 0 && wrongBorderEdges == 0 &&
-           topologyMismatches == 0 && degenerateFaces == 0 && selfIntersections == 0;
+           topologyMismatches == 0 && degenerateFaces == 0 && folds == 0 && selfIntersections == 0;
   }
   std::string summary() const;
 };

@@ -33,6 +33,11 @@ struct DualMesh {
   std::vector<std::array<int, 3>> faces;  // point indices, oriented as the mesh
   std::vector<int> facePatch;             // patch of the mesh face each came from
   std::vector<int> mergedInto;            // per point: the point a collapse merged it into, or -1
+  // Dropped bubbles: a triangle that two patches both produced, with opposite orientations (a
+  // thin fold such as an ear whose front and back patches share every point). The fold's volume
+  // is lost, so mesh_validity reports it and the repair adds points there.
+  std::vector<std::array<int, 3>> folds;  // the dropped triangle
+  std::vector<std::array<int, 2>> foldPatches;  // the two patches that produced it
 
   // The point that stands for `p` after collapses.
   int resolve(int p) const {
@@ -42,7 +47,7 @@ struct DualMesh {
 };
 
 // The faces with three labels. A triangle that appears with both orientations is dropped (a
-// collapsed bubble); repeats of one orientation are kept once.
+// collapsed bubble, recorded in `folds`); repeats of one orientation are kept once.
 DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels);
 
 // Replaces the triangles of every following patch (the higher index of a mirror pair) by the
