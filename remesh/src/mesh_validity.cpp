@@ -156,11 +156,11 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
     }
   }
 
-  // Phase 3b: folds (dropped bubbles): both patches are refined where the fold lies.
-  for (std::size_t i = 0; i < dual.folds.size(); ++i) {
+  // Phase 3b: folds (dropped bubbles): the repair puts a point inside each side, where it lies.
+  for (const DualMesh::Fold& fold : dual.folds) {
     check.folds += 1;
-    for (int patch : dual.foldPatches[i]) badPatches.insert(patch);
-    for (int p : dual.folds[i]) badPoints.insert(p);
+    check.foldFaces.insert(check.foldFaces.end(), fold.faces.begin(), fold.faces.end());
+    for (int p : fold.points) badPoints.insert(p);
   }
 
   // Phase 4: per input component one output piece with the same Euler characteristic.
@@ -185,7 +185,7 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   }
   // Local defects say where to repair; a topology mismatch without them marks the smaller pieces
   // (or, when there is one piece, the whole component).
-  bool localDefects = !badPatches.empty();
+  bool localDefects = !badPatches.empty() || check.folds > 0;
   for (int f = 0; f < nf && !localDefects; ++f) localDefects = badFace[f] != 0;
   std::vector<int> pieceFaces(points.size(), 0);
   for (const auto& t : dual.faces) pieceFaces[findRoot(parent, t[0])] += 1;
@@ -437,6 +437,27 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     }
     if (bestChord >= 0) insertChordPoint(mesh, chords, points, bestChord, bestIndex);
   };
+
+  // Phase 1a: each side of a fold gets a point at a vertex of the face that carried the fold (a
+  // free interior vertex, the farthest from its point; else a free chord vertex).
+  for (int f : check.foldFaces) {
+    int best = -1;
+    for (int v : mesh.triangles[f]) {
+      if (points.pointOfVertex[v] >= 0 || !labels.flooded[v]) continue;
+      if (best < 0 || labels.distance[v] > labels.distance[best]) best = v;
+    }
+    if (best >= 0) {
+      addInterior(mesh.facePatch[f], best);
+      continue;
+    }
+    for (int v : mesh.triangles[f]) {
+      const int c = chords.chordOfVertex[v];
+      if (points.pointOfVertex[v] < 0 && c >= 0) {
+        insertChordPoint(mesh, chords, points, c, chords.indexOnChord[v]);
+        break;
+      }
+    }
+  }
 
   // Phase 1b: points of intersecting faces go back onto the surface first (their mesh vertex);
   // patches where that happened are checked again before they are refined.

@@ -38,6 +38,8 @@ SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
 void MeshingOptions::validate() const {
   if (!(chordError > 0.0)) throw UsageError("meshing: chordError must be > 0");
   if (!(anchorMatchDistance >= 0.0)) throw UsageError("meshing: anchorMatchDistance must be >= 0");
+  if (!(minPatchFraction >= 0.0 && minPatchFraction < 1.0))
+    throw UsageError("meshing: minPatchFraction must be in [0, 1)");
   if (maxRepairRounds < 0) throw UsageError("meshing: maxRepairRounds must be >= 0");
 }
 
@@ -50,7 +52,7 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
 
   // Phase 1: the flattened partition.
   reportProgress(progress, "meshing", 0.0);
-  const PatchMesh mesh = buildPatchMesh(partition);
+  const PatchMesh mesh = buildPatchMesh(partition, options.minPatchFraction);
   clock.lap("meshing: patches");
 
   // Phase 2: anchors, chords, correspondences, secondary points.

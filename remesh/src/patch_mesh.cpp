@@ -62,9 +62,45 @@ std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane&
   return mirror;
 }
 
+// Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
+// neighbouring patch it shares most edges with, smallest first, until none is left. Such specks (a
+// mirror patch of one face, an island of a dozen) cannot be triangulated as a disk of their own,
+// and add nothing to the approximation. Needs facePatch and oppositeFace.
+void absorbSmallPatches(PatchMesh& pm, double fraction) {
+  const int nf = pm.numFaces();
+  const int np = static_cast<int>(pm.patches.size());
+  if (np < 2 || fraction <= 0.0) return;
+  const int minimum = std::max(4, static_cast<int>(std::ceil(fraction * nf / np)));
+  std::vector<std::vector<int>> facesOf(np);
+  for (int f = 0; f < nf; ++f) facesOf[pm.facePatch[f]].push_back(f);
+  while (true) {
+    int smallest = -1;
+    for (int p = 0; p < np; ++p) {
+      const int size = static_cast<int>(facesOf[p].size());
+      if (size > 0 && size < minimum && (smallest < 0 || size < static_cast<int>(facesOf[smallest].size())))
+        smallest = p;
+    }
+    if (smallest < 0) return;
+    std::map<int, int> shared;  // neighbouring patch -> shared edges
+    for (int f : facesOf[smallest])
+      for (int g : pm.oppositeFace[f])
+        if (g >= 0 && pm.facePatch[g] != smallest) shared[pm.facePatch[g]] += 1;
+    if (shared.empty()) {  // a whole component: it keeps its patch (and is never picked again)
+      facesOf[smallest].clear();
+      continue;
+    }
+    int into = shared.begin()->first;
+    for (const auto& [patch, edges] : shared)
+      if (edges > shared[into]) into = patch;
+    for (int f : facesOf[smallest]) pm.facePatch[f] = into;
+    facesOf[into].insert(facesOf[into].end(), facesOf[smallest].begin(), facesOf[smallest].end());
+    facesOf[smallest].clear();
+  }
+}
+
 }  // namespace
 
-PatchMesh buildPatchMesh(const Partition& partition) {
+PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction) {
   PatchMesh pm;
   const SurfaceMesh& mesh = partition.split.mesh;
 
@@ -130,6 +166,22 @@ PatchMesh buildPatchMesh(const Partition& partition) {
   pm.facePatch.resize(nf);
   for (int f = 0; f < nf; ++f) {
     pm.facePatch[f] = patchOfKey.at(static_cast<long>(partition.faceProxy[f]) * nt + partition.faceTransform[f]);
+  }
+  absorbSmallPatches(pm, minPatchFraction);
+  {  // drop the absorbed patches and renumber, keeping key order
+    std::vector<int> faces(pm.patches.size(), 0), index(pm.patches.size(), -1);
+    for (int patch : pm.facePatch) faces[patch] += 1;
+    std::vector<Patch> kept;
+    for (std::size_t i = 0; i < pm.patches.size(); ++i) {
+      if (faces[i] == 0) continue;
+      index[i] = static_cast<int>(kept.size());
+      kept.push_back(pm.patches[i]);
+    }
+    pm.patches = std::move(kept);
+    for (int& patch : pm.facePatch) patch = index[patch];
+    patchOfKey.clear();
+    for (int i = 0; i < static_cast<int>(pm.patches.size()); ++i)
+      patchOfKey[static_cast<long>(pm.patches[i].proxy) * nt + pm.patches[i].transform] = i;
   }
   // Each patch plane passes through its own area centroid: the proxy fixes the normal, but the
   // patches of a symmetric proxy on a mesh that is symmetric only approximately lie at slightly

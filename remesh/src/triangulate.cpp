@@ -103,6 +103,7 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
     std::array<int, 3> face;
     int patch;
     int orientation;  // +1: an even permutation of the sorted labels
+    int meshFace;
   };
   std::map<std::array<int, 3>, std::vector<Candidate>> byKey;
   for (int f = 0; f < mesh.numFaces(); ++f) {
@@ -115,7 +116,7 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
     // Rotate so the smallest label leads; then (s, m, l) is even, (s, l, m) odd.
     std::array<int, 3> rotated = face;
     while (rotated[0] != key[0]) std::rotate(rotated.begin(), rotated.begin() + 1, rotated.end());
-    byKey[key].push_back({face, mesh.facePatch[f], rotated[1] == key[1] ? 1 : -1});
+    byKey[key].push_back({face, mesh.facePatch[f], rotated[1] == key[1] ? 1 : -1, f});
   }
   // Phase 2: drop bubbles (both orientations), keep one of each repeat, in mesh face order.
   DualMesh out;
@@ -126,8 +127,8 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
       const auto other = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) {
         return c.orientation != candidates.front().orientation;
       });
-      out.folds.push_back(key);
-      out.foldPatches.push_back({candidates.front().patch, other->patch});
+      const Candidate& first = candidates.front();
+      out.folds.push_back({key, {first.patch, other->patch}, {first.meshFace, other->meshFace}});
       continue;
     }
     out.faces.push_back(candidates.front().face);
@@ -192,11 +193,9 @@ int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const 
   if (replayed == 0) return 0;
   DualMesh out;
   out.mergedInto = dual.mergedInto;
-  for (std::size_t i = 0; i < dual.folds.size(); ++i) {
-    const auto [p, q] = dual.foldPatches[i];
-    if (replaced[p] || replaced[q]) continue;  // the follower's folds are gone with its triangles
-    out.folds.push_back(dual.folds[i]);
-    out.foldPatches.push_back(dual.foldPatches[i]);
+  for (const DualMesh::Fold& fold : dual.folds) {
+    // The follower's folds are gone with its triangles.
+    if (!replaced[fold.patches[0]] && !replaced[fold.patches[1]]) out.folds.push_back(fold);
   }
   for (std::size_t f = 0; f < dual.faces.size(); ++f) {
     const int a = dual.facePatch[f];

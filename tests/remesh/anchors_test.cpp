@@ -149,6 +149,24 @@ TEST(Chords, CorrespondingChordsGetMirroredSecondaryPoints) {
   EXPECT_GT(secondary, 0);
 }
 
+// A one-face island patch merges into the patch around it before meshing; with the fraction 0
+// nothing merges.
+TEST(PatchMesh, SpeckPatchesMergeIntoTheirNeighbour) {
+  Partition partition = clusteredPartition(symmetricBlob(3), 8, std::nullopt);
+  partition.proxies.push_back(partition.proxies.front());
+  const int speck = 0;
+  const int around = partition.faceProxy[speck];
+  partition.faceProxy[speck] = static_cast<int>(partition.proxies.size()) - 1;
+  const PatchMesh kept = buildPatchMesh(partition, 0.0);
+  EXPECT_EQ(kept.patches.size(), 9u);
+  const PatchMesh merged = buildPatchMesh(partition, 0.1);
+  ASSERT_EQ(merged.patches.size(), 8u);
+  EXPECT_EQ(merged.patches[merged.facePatch[speck]].proxy, around);
+  std::map<int, int> faces;
+  for (int p : merged.facePatch) faces[p] += 1;
+  for (const auto& [patch, count] : faces) EXPECT_GE(count, 4) << patch;
+}
+
 TEST(Chords, SmallerThresholdGivesMorePoints) {
   const Partition partition = clusteredPartition(symmetricBlob(3), 8, std::nullopt);
   auto count = [&](double chordError) {

@@ -102,7 +102,6 @@ TEST(Validity, FoldsAreReportedWithTheirPatches) {
   const VertexLabels labels = labelVertices(s.mesh, s.chords, s.points);
   const DualMesh dual = dualTriangles(s.mesh, labels);
   ASSERT_FALSE(dual.folds.empty());
-  ASSERT_EQ(dual.folds.size(), dual.foldPatches.size());
   std::set<std::array<int, 3>> kept;
   for (auto t : dual.faces) {
     std::sort(t.begin(), t.end());
@@ -111,12 +110,14 @@ TEST(Validity, FoldsAreReportedWithTheirPatches) {
   const ValidityCheck check = checkDualMesh(s.mesh, s.chords, s.points, dual);
   EXPECT_EQ(check.folds, static_cast<int>(dual.folds.size()));
   EXPECT_FALSE(check.valid());
-  for (std::size_t i = 0; i < dual.folds.size(); ++i) {
-    EXPECT_EQ(kept.count(dual.folds[i]), 0u);  // dropped from the faces
-    EXPECT_NE(dual.foldPatches[i][0], dual.foldPatches[i][1]);
-    for (int patch : dual.foldPatches[i])
-      EXPECT_TRUE(std::binary_search(check.badPatches.begin(), check.badPatches.end(), patch));
-    for (int p : dual.folds[i])
+  for (const DualMesh::Fold& fold : dual.folds) {
+    EXPECT_EQ(kept.count(fold.points), 0u);  // dropped from the faces
+    EXPECT_NE(fold.patches[0], fold.patches[1]);
+    for (int k : {0, 1}) {
+      EXPECT_EQ(s.mesh.facePatch[fold.faces[k]], fold.patches[k]);
+      EXPECT_TRUE(std::find(check.foldFaces.begin(), check.foldFaces.end(), fold.faces[k]) != check.foldFaces.end());
+    }
+    for (int p : fold.points)
       EXPECT_TRUE(std::binary_search(check.badPoints.begin(), check.badPoints.end(), p));
   }
   RepairState state;

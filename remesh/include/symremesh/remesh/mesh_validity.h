@@ -29,6 +29,7 @@ struct ValidityCheck {
   std::vector<int> badPatches; // sorted, unique
   std::vector<int> badPoints;  // sorted, unique
   std::vector<int> intersectingPoints;  // points of intersecting faces, sorted
+  std::vector<int> foldFaces;  // per fold, the mesh face of each patch that carried it
 
   bool valid() const {
     return nonManifoldEdges == 0 && nonManifoldVertices == 0 && wrongBorderEdges == 0 &&

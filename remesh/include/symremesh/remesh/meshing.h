@@ -20,6 +20,8 @@ struct MeshingOptions {
                                // it and its points are their own mirror images; on, the dense
                                // anchors along the plane give slivers (bunny: 5,767 faces at 50
                                // proxies instead of 779)
+  double minPatchFraction = 0.1;  // patches with fewer faces than this x the mean per patch (and
+                                  // at least 4) merge into a neighbour before meshing; 0 = never
   double anchorMatchDistance = 0.01;  // max distance of a corresponding anchor from the reflected
                                       // one, fraction of the bounding-box diagonal
   int maxRepairRounds = 60;    // validity repair rounds before falling back to the input mesh

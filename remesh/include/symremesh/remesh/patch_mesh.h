@@ -53,7 +53,9 @@ struct PatchMesh {
 // Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex.
 constexpr double kMirrorVertexTolerance = 1e-7;
 
-// Flattens a partition. Throws ProcessingError when the labels do not match the mesh.
-PatchMesh buildPatchMesh(const Partition& partition);
+// Flattens a partition. Patches with fewer than `minPatchFraction` x the mean faces per patch (at
+// least 4 faces) are merged into their neighbour (the one sharing most edges) first. Throws
+// ProcessingError when the labels do not match the mesh.
+PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction = 0.0);
 
 }  // namespace symremesh

@@ -36,8 +36,12 @@ struct DualMesh {
   // Dropped bubbles: a triangle that two patches both produced, with opposite orientations (a
   // thin fold such as an ear whose front and back patches share every point). The fold's volume
   // is lost, so mesh_validity reports it and the repair adds points there.
-  std::vector<std::array<int, 3>> folds;  // the dropped triangle
-  std::vector<std::array<int, 2>> foldPatches;  // the two patches that produced it
+  struct Fold {
+    std::array<int, 3> points;   // the dropped triangle, sorted
+    std::array<int, 2> patches;  // the two patches that produced it
+    std::array<int, 2> faces;    // a mesh face of each that carried its three labels
+  };
+  std::vector<Fold> folds;
 
   // The point that stands for `p` after collapses.
   int resolve(int p) const {
