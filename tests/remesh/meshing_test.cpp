@@ -4,6 +4,7 @@
 #include "meshing_checks.h"
 #include "meshing_test_partition.h"
 #include "shapes.h"
+#include "symmetry_shapes.h"
 #include "test_paths.h"
 
 #include "symremesh/core/errors.h"
@@ -184,6 +185,39 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
   const double plainError = evaluate(input, toIndexedMesh(plain.mesh), {}, fast).rmsd;
   const double symmetricError = evaluate(input, toIndexedMesh(symmetric.mesh), {}, fast).rmsd;
   EXPECT_LE(symmetricError, 1.25 * plainError) << plainError;
+}
+
+// The target on planted inputs, through the real VSA partition at 50 proxies: exactly
+// mirror-symmetric inputs with their plane (moved rigidly) give an output whose symmetry error is
+// at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6.
+// Halves tessellated differently are only symmetric where a follower patch's chords correspond
+// point for point to its lead's (15 and 27 of 50 pairs here): measured 8.3e-4 and 8.6e-4, so the
+// 1e-4 target is missed there and this only guards against regressions (2e-3).
+TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
+  const int levels = underSanitizer() ? 4 : 5;
+  for (std::uint64_t seed : {1u, 2u}) {
+    const MirrorSymmetricShape shape(seed);
+    const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
+    for (bool jittered : {false, true}) {
+      SCOPED_TRACE(testing::Message() << "seed " << seed << (jittered ? ", halves tessellated differently" : ""));
+      const IndexedMesh input = transformed(
+          jittered ? jitteredHalfTessellated(shape, levels, 0.3, seed) : mirrorTessellated(shape, levels), motion);
+      SymmetryPlane plane;
+      plane.plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
+      RemeshOptions options;
+      options.partition.proxies = 50;
+      options.partition.iterations = underSanitizer() ? 5 : 30;
+      const RemeshResult r = remeshSurface(toSurfaceMesh(input), {plane}, options);
+      ASSERT_TRUE(r.meshing.valid);
+      EXPECT_FALSE(r.meshing.fellBackToInput);
+      expectValidOutput(input, r.mesh);
+      const double diagonal = boundingBox(input.positions).diagonal();
+      const double error = symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3);
+      const double mirrored = mirroredFaceFraction(r.mesh, plane.plane, 1e-6 * diagonal);
+      EXPECT_LE(error, jittered ? 2e-3 : 1e-4);
+      if (!jittered) EXPECT_EQ(mirrored, 1.0);
+    }
+  }
 }
 
 TEST(RemeshSurface, PlainModeOnARealMesh) {
