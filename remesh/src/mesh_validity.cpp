@@ -229,6 +229,8 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
       std::set<int> crossing;
       for (const auto& [f, g] : pairs) {
         badFace[f.idx()] = badFace[g.idx()] = 1;
+        check.intersectingFaces.push_back(dual.faceSource[f.idx()]);
+        check.intersectingFaces.push_back(dual.faceSource[g.idx()]);
         for (int v : dual.faces[f.idx()]) crossing.insert(v);
         for (int v : dual.faces[g.idx()]) crossing.insert(v);
       }
@@ -345,10 +347,12 @@ int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, Dua
       if (removed[g]) continue;
       dual.faces[w] = dual.faces[g];
       dual.facePatch[w] = dual.facePatch[g];
+      dual.faceSource[w] = dual.faceSource[g];
       ++w;
     }
     dual.faces.resize(w);
     dual.facePatch.resize(w);
+    dual.faceSource.resize(w);
     collapses += collapsesThisPass;
     if (collapsesThisPass == 0) break;
   }
@@ -438,9 +442,10 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     if (bestChord >= 0) insertChordPoint(mesh, chords, points, bestChord, bestIndex);
   };
 
-  // Phase 1a: each side of a fold gets a point at a vertex of the face that carried the fold (a
-  // free interior vertex, the farthest from its point; else a free chord vertex).
-  for (int f : check.foldFaces) {
+  // A point at a vertex of the mesh face that produced a broken output triangle (a free interior
+  // vertex, the farthest from its point; else a free chord vertex): that triangle splits in three.
+  std::vector<char> refined(mesh.patches.size(), 0);
+  auto refineAtFace = [&](int f) {
     int best = -1;
     for (int v : mesh.triangles[f]) {
       if (points.pointOfVertex[v] >= 0 || !labels.flooded[v]) continue;
@@ -448,35 +453,53 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     }
     if (best >= 0) {
       addInterior(mesh.facePatch[f], best);
-      continue;
+      refined[mesh.facePatch[f]] = 1;
+      return;
     }
     for (int v : mesh.triangles[f]) {
       const int c = chords.chordOfVertex[v];
       if (points.pointOfVertex[v] < 0 && c >= 0) {
         insertChordPoint(mesh, chords, points, c, chords.indexOnChord[v]);
-        break;
+        refined[mesh.facePatch[f]] = 1;
+        return;
       }
     }
-  }
+  };
+
+  // Phase 1a: each side of a fold gets a point where the fold lies.
+  for (int f : check.foldFaces) refineAtFace(f);
 
   // Phase 1b: points of intersecting faces go back onto the surface first (their mesh vertex);
   // patches where that happened are checked again before they are refined.
+  // A mirrored pair goes back as two points at their own vertices, no longer mirrored: on a mesh
+  // that is symmetric only approximately, the mirrored positions are what stood off the surface
+  // (and mirrorPartners would put them back every round).
   std::vector<char> moved(mesh.patches.size(), 0);
+  auto markMoved = [&](int vertex) {
+    for (int i = mesh.vertexFaceStart[vertex]; i < mesh.vertexFaceStart[vertex + 1]; ++i) {
+      moved[mesh.facePatch[mesh.vertexFaces[i]]] = 1;
+    }
+  };
   for (int p : check.intersectingPoints) {
     MeshPoint& point = points.points[p];
     if (point.atVertex) continue;
     point.atVertex = true;
     point.position = mesh.positions[point.vertex];
     state.revertedPoints += 1;
+    markMoved(point.vertex);
     if (point.partner >= 0 && point.partner != p) {
       MeshPoint& image = points.points[point.partner];
       image.atVertex = true;
-      image.position = mesh.reflect(point.plane, point.position);
+      image.position = mesh.positions[image.vertex];
+      image.partner = image.plane = -1;
+      markMoved(image.vertex);
     }
-    for (int i = mesh.vertexFaceStart[point.vertex]; i < mesh.vertexFaceStart[point.vertex + 1]; ++i) {
-      moved[mesh.facePatch[mesh.vertexFaces[i]]] = 1;
-    }
+    point.partner = point.plane = -1;
   }
+  // Phase 1c: intersecting triangles whose points were already back on the surface split where
+  // they came from.
+  for (int f : check.intersectingFaces)
+    if (f >= 0 && !moved[mesh.facePatch[f]]) refineAtFace(f);
 
   for (int patch = 0; patch < static_cast<int>(mesh.patches.size()); ++patch) {
     if (!badPatch[patch] || moved[patch]) continue;
@@ -486,12 +509,18 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       // Phase 4: geometry still broken with every vertex a point: back to the input positions.
       for (int p : check.badPoints) {
         MeshPoint& point = points.points[p];
+        if (point.atVertex) continue;
         point.position = mesh.positions[point.vertex];
         point.atVertex = true;
+        state.revertedPoints += 1;
+        markMoved(point.vertex);
         if (point.partner >= 0 && point.partner != p) {
-          points.points[point.partner].position = mesh.reflect(point.plane, point.position);
-          points.points[point.partner].atVertex = true;
+          MeshPoint& image = points.points[point.partner];
+          image.position = mesh.positions[image.vertex];
+          image.atVertex = true;
+          image.partner = image.plane = -1;
         }
+        point.partner = point.plane = -1;
       }
       continue;
     }
@@ -506,6 +535,7 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       }
       continue;
     }
+    if (refined[patch] && level < 3) continue;  // refined where it broke: check that first
     // Phase 2: split the broken cells at their farthest vertex (at least one point per patch).
     std::vector<int> farthest(points.size(), -1);
     int overall = -1;

@@ -133,6 +133,7 @@ DualMesh dualTriangles(const PatchMesh& mesh, const VertexLabels& labels) {
     }
     out.faces.push_back(candidates.front().face);
     out.facePatch.push_back(candidates.front().patch);
+    out.faceSource.push_back(candidates.front().meshFace);
   }
   return out;
 }
@@ -202,11 +203,13 @@ int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const 
     if (replaced[a]) continue;
     out.faces.push_back(dual.faces[f]);
     out.facePatch.push_back(a);
+    out.faceSource.push_back(dual.faceSource[f]);
     if (eligible[a]) {
       const auto& t = dual.faces[f];
       const int k = planeOf[a];
       out.faces.push_back({partnerOf(t[0], k), partnerOf(t[2], k), partnerOf(t[1], k)});
       out.facePatch.push_back(follower[a]);
+      out.faceSource.push_back(dual.faceSource[f]);
     }
   }
   dual = std::move(out);

@@ -79,6 +79,7 @@ TEST(Validity, DetectsBrokenDualsAndAcceptsTheInput) {
   DualMesh missing = dual;  // a hole
   missing.faces.pop_back();
   missing.facePatch.pop_back();
+  missing.faceSource.pop_back();
   const ValidityCheck hole = checkDualMesh(s.mesh, s.chords, s.points, missing);
   EXPECT_FALSE(hole.valid());
   EXPECT_GT(hole.wrongBorderEdges, 0);
@@ -87,6 +88,7 @@ TEST(Validity, DetectsBrokenDualsAndAcceptsTheInput) {
   DualMesh twice = dual;  // a repeated face
   twice.faces.push_back(dual.faces.front());
   twice.facePatch.push_back(dual.facePatch.front());
+  twice.faceSource.push_back(dual.faceSource.front());
   EXPECT_GT(checkDualMesh(s.mesh, s.chords, s.points, twice).nonManifoldEdges, 0);
 
   DualMesh flat = dual;  // a degenerate face
@@ -122,6 +124,34 @@ TEST(Validity, FoldsAreReportedWithTheirPatches) {
   }
   RepairState state;
   EXPECT_GT(repairAtDefects(s.mesh, labels, check, s.chords, s.points, state), 0);
+}
+
+// A mirrored pair in an intersecting triangle goes back to its own two mesh vertices and stops
+// being mirrored (mirroring would move it off the surface again on the next round).
+TEST(Validity, IntersectingMirroredPointsGoBackUnpaired) {
+  IndexedMesh blob = symmetricBlob(3);
+  for (Vec3& p : blob.positions)
+    if (p.x() < 0.0) p *= 1.05;  // symmetric only approximately
+  Stages s = pointsOf(clusteredPartition(blob, 12, kPlaneX));
+  int paired = -1;
+  for (int p = 0; p < s.points.size() && paired < 0; ++p)
+    if (s.points.points[p].partner >= 0 && s.points.points[p].partner != p) paired = p;
+  ASSERT_GE(paired, 0);
+  const int image = s.points.points[paired].partner;
+  const VertexLabels labels = labelVertices(s.mesh, s.chords, s.points);
+  ValidityCheck check;
+  check.selfIntersections = 1;
+  check.intersectingPoints = {paired};
+  RepairState state;
+  EXPECT_GT(repairAtDefects(s.mesh, labels, check, s.chords, s.points, state), 0);
+  for (int p : {paired, image}) {
+    const MeshPoint& point = s.points.points[p];
+    EXPECT_TRUE(point.atVertex);
+    EXPECT_EQ(point.partner, -1);
+    EXPECT_EQ(point.position, s.mesh.positions[point.vertex]);
+  }
+  mirrorPartners(s.mesh, s.points);  // leaves them where they are
+  EXPECT_EQ(s.points.points[image].position, s.mesh.positions[s.points.points[image].vertex]);
 }
 
 TEST(Validity, RepairAddsPointsInBrokenPatches) {

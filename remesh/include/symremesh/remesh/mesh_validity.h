@@ -30,6 +30,7 @@ struct ValidityCheck {
   std::vector<int> badPoints;  // sorted, unique
   std::vector<int> intersectingPoints;  // points of intersecting faces, sorted
   std::vector<int> foldFaces;  // per fold, the mesh face of each patch that carried it
+  std::vector<int> intersectingFaces;  // the mesh faces that produced intersecting triangles
 
   bool valid() const {
     return nonManifoldEdges == 0 && nonManifoldVertices == 0 && wrongBorderEdges == 0 &&

@@ -32,6 +32,8 @@ void symmetrizeLabels(const PatchMesh& mesh, const ChordSet& chords, const MeshP
 struct DualMesh {
   std::vector<std::array<int, 3>> faces;  // point indices, oriented as the mesh
   std::vector<int> facePatch;             // patch of the mesh face each came from
+  std::vector<int> faceSource;            // a mesh face that carried its three labels (for a
+                                          // mirrored follower triangle: the lead's face)
   std::vector<int> mergedInto;            // per point: the point a collapse merged it into, or -1
   // Dropped bubbles: a triangle that two patches both produced, with opposite orientations (a
   // thin fold such as an ear whose front and back patches share every point). The fold's volume
