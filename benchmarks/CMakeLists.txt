@@ -1,4 +1,5 @@
 # Benchmarks: detection timing (benchmarks/detect), partition/remesh speed beside CGAL's VSA and the
 # Table 1 reproduction (benchmarks/remesh).
+add_subdirectory(common)
 add_subdirectory(detect)
 add_subdirectory(remesh)

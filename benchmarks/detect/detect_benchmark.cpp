@@ -13,6 +13,8 @@
 #include "shapes.h"
 #include "symmetry_shapes.h"
 
+#include "symremesh/bench/stats.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,19 +27,13 @@
 #include <vector>
 
 using namespace symremesh;
+using bench::maxOf;
+using bench::median;
 
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double maxOf(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
 double seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

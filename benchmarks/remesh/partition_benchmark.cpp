@@ -19,10 +19,11 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Surface_mesh_approximation/approximate_triangle_mesh.h>
-#include <CGAL/Variational_shape_approximation.h>
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
+
+#include "symremesh/bench/cgal_vsa.h"
+#include "symremesh/bench/stats.h"
 
 #include <algorithm>
 #include <chrono>
@@ -33,18 +34,13 @@
 #include <vector>
 
 using namespace symremesh;
+using bench::median;
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
 
@@ -164,16 +160,10 @@ struct CgalTiming {
 };
 
 CgalTiming timeCgal(const SurfaceMesh& mesh, int proxies, int repeat) {
-  using VertexPointMap = boost::property_map<SurfaceMesh, boost::vertex_point_t>::type;
-  using Metric = CGAL::Surface_mesh_approximation::L21_metric_plane_proxy<SurfaceMesh>;
-  using Approximation = CGAL::Variational_shape_approximation<SurfaceMesh, VertexPointMap, Metric>;
   CgalTiming t;
-  const VertexPointMap vpmap = get(boost::vertex_point, const_cast<SurfaceMesh&>(mesh));
-  Metric metric(mesh, vpmap);
-  Approximation approx(mesh, vpmap, metric);
+  bench::CgalVsa approx(mesh);
   auto start = Clock::now();
-  approx.initialize_seeds(CGAL::parameters::seeding_method(CGAL::Surface_mesh_approximation::HIERARCHICAL)
-                              .max_number_of_proxies(proxies));
+  approx.seed(proxies);
   t.seedMs = msSince(start);
   std::vector<double> times;
   for (int i = 0; i < repeat; ++i) {

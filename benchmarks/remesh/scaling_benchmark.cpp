@@ -20,6 +20,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "symremesh/bench/stats.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,23 +35,12 @@
 #include <vector>
 
 using namespace symremesh;
+using bench::format;
+using bench::median;
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-std::string format(const char* fmt, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, fmt, value);
-  return buffer;
-}
 
 
 template <class T>

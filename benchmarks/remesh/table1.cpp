@@ -30,9 +30,11 @@
 #include "symremesh/pipeline/repair.h"
 #include "symremesh/remesh/remesh.h"
 
-#include <CGAL/Variational_shape_approximation.h>
 #include <CGAL/version.h>
 #include <CLI/CLI.hpp>
+
+#include "symremesh/bench/cgal_vsa.h"
+#include "symremesh/bench/stats.h"
 
 #include <algorithm>
 #include <chrono>
@@ -50,28 +52,17 @@
 #include <sys/resource.h>
 
 using namespace symremesh;
+using bench::format;
+using bench::median;
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 double sumSeconds(const std::vector<StageTiming>& timings) {
   double s = 0.0;
   for (const StageTiming& t : timings) s += t.seconds;
   return s;
-}
-
-std::string format(const char* fmt, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, fmt, value);
-  return buffer;
 }
 
 // ---- the rows ----
@@ -111,35 +102,16 @@ struct CgalRun {
 };
 
 CgalRun runCgalVsa(const SurfaceMesh& mesh, int proxies, int iterations) {
-  using VertexPointMap = boost::property_map<SurfaceMesh, boost::vertex_point_t>::type;
-  using Metric = CGAL::Surface_mesh_approximation::L21_metric_plane_proxy<SurfaceMesh>;
-  using Approximation = CGAL::Variational_shape_approximation<SurfaceMesh, VertexPointMap, Metric>;
   CgalRun r;
-  const VertexPointMap points = get(boost::vertex_point, const_cast<SurfaceMesh&>(mesh));
-
-  // Phase 1: the partition (seeding and Lloyd iterations).
   const auto start = Clock::now();
-  Metric metric(mesh, points);
-  Approximation approximation(mesh, points, metric);
-  approximation.initialize_seeds(
-      CGAL::parameters::seeding_method(CGAL::Surface_mesh_approximation::HIERARCHICAL)
-          .max_number_of_proxies(static_cast<std::size_t>(proxies)));
-  approximation.run(static_cast<std::size_t>(iterations));
+  bench::CgalVsa approximation(mesh);
+  approximation.seed(proxies);
+  approximation.run(iterations);
   r.partitionSeconds = secondsSince(start);
-
-  // Phase 2: the meshing, with CGAL's defaults.
-  r.polygonMesh = approximation.extract_mesh(CGAL::parameters::all_default());
+  r.polygonMesh = approximation.extractMesh();
   r.wholeSeconds = secondsSince(start);
-  r.proxies = approximation.number_of_proxies();
-
-  // Phase 3: the output as an indexed mesh.
-  std::vector<Point3> anchors;
-  std::vector<std::array<std::size_t, 3>> triangles;
-  approximation.output(CGAL::parameters::anchors(std::back_inserter(anchors))
-                           .triangles(std::back_inserter(triangles)));
-  for (const Point3& p : anchors) r.output.positions.push_back(toVec3(p));
-  for (const auto& t : triangles)
-    r.output.triangles.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  r.proxies = approximation.proxies();
+  r.output = approximation.output();
   return r;
 }
 
