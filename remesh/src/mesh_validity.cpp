@@ -82,6 +82,14 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
     } else if (faces.size() == 1 && !expectedBorder.count(key)) {
       check.wrongBorderEdges += 1;
       badFace[faces[0]] = 1;
+      // The triangle missing on the other side belongs to the patch across the edge (e.g. the
+      // patch around an island, whose flood skipped the island's boundary edge): refine it too.
+      const std::vector<int> a = incidentPatches(mesh, points.points[static_cast<int>(key >> 32)].vertex);
+      const std::vector<int> b = incidentPatches(mesh, points.points[static_cast<int>(key & 0xffffffffu)].vertex);
+      std::vector<int> both;
+      std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+      for (int patch : both)
+        if (patch != dual.facePatch[faces[0]]) badPatches.insert(patch);
     }
   }
   for (const Chord& chord : chords.chords) {

@@ -150,6 +150,25 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_EQ(j["symmetry_error"].size(), 1u);
 }
 
+// ShapeNet soups with many components whose simplification once fell back to the input (an
+// island patch without interior vertices inside an annulus, mirrored points pulled off the
+// surface): `run` at 100 proxies gives a simplified valid mesh.
+TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
+  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
+  for (const char* name : {"c327cc501312d1bab9492d4f3d8bee7c.obj", "442283366e5b20c7a136444fdcc3f2b1.obj"}) {
+    SYMREMESH_REQUIRE_SHARED_MESH(soup, std::string("shapenet/") + name);
+    SCOPED_TRACE(name);
+    const Outcome o = run("--quiet run " + soup + " -o " + path("soup.ply") + " --proxies 100 --force --report " +
+                          path("soup.json"));
+    ASSERT_EQ(o.code, 0) << o.err;
+    const auto report = nlohmann::json::parse(slurp(path("soup.json")));
+    EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
+    EXPECT_FALSE(report["meshing"]["fell_back_to_input"].get<bool>());
+    EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
+    EXPECT_LT(report["evaluate"]["result"]["faces"].get<int>(), report["evaluate"]["original"]["faces"].get<int>());
+  }
+}
+
 TEST_F(Cli, BatchProcessesAFolderAndSkipsFailures) {
   fs::create_directories(path("in"));
   fs::create_directories(path("out"));

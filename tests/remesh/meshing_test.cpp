@@ -113,6 +113,32 @@ TEST(Meshing, AsymmetricMeshPlainVersusSymmetricMode) {
             symmetryError(toIndexedMesh(plain.mesh), kPlaneX, 20000, 3));
 }
 
+// Islands: two-face patches inside other patches (the outer one an annulus), kept as
+// patches (no speck merging). The check marks the patch across a one-sided edge too, so the
+// repair refines the annulus that skipped the island's boundary.
+TEST(Meshing, IslandPatchesGiveAValidMesh) {
+  const IndexedMesh blob = symmetricBlob(3);
+  std::vector<std::vector<int>> facesOfVertex(blob.positions.size());
+  for (int f = 0; f < blob.numFaces(); ++f)
+    for (int v : blob.triangles[f]) facesOfVertex[v].push_back(f);
+  for (int proxies : {3, 6}) {
+    SCOPED_TRACE(testing::Message() << proxies << " proxies");
+    Partition partition = clusteredPartition(blob, proxies, std::nullopt);
+    for (int centre = 0; centre < static_cast<int>(blob.positions.size()); centre += 37) {
+      // an island of two faces: no interior vertex, every vertex on its boundary
+      const int f = facesOfVertex[centre][0], g = facesOfVertex[centre][1];
+      partition.proxies.push_back(partition.proxies[partition.faceProxy[f]]);
+      partition.faceProxy[f] = partition.faceProxy[g] = static_cast<int>(partition.proxies.size()) - 1;
+    }
+    MeshingOptions options;
+    options.minPatchFraction = 0.0;
+    const MeshingResult r = meshOf(partition, options);
+    EXPECT_TRUE(r.report.valid);
+    EXPECT_FALSE(r.report.fellBackToInput);
+    expectValidOutput(blob, r.mesh);
+  }
+}
+
 TEST(Meshing, ReportsTimingsAndRejectsBadOptions) {
   const MeshingResult r = meshOf(clusteredPartition(symmetricBlob(2), 6, kPlaneX));
   EXPECT_FALSE(r.report.timings.empty());
