@@ -43,7 +43,7 @@ int mirrorIndexOnChord(const PatchMesh& mesh, const ChordSet& chords, int chord,
   if (m >= 0 && chords.chordOfVertex[m] == chord) return chords.indexOnChord[m];
   const Vec3 image = mesh.reflect(plane, mesh.positions[vertex]);
   int best = -1;
-  double bestDistance = std::numeric_limits<double>::infinity();
+  double bestDistance = chords.pairDistance;
   for (int i = 1; i + 1 < static_cast<int>(c.path.size()); ++i) {
     const double d = (mesh.positions[c.path[i]] - image).norm();
     if (d < bestDistance) {
@@ -209,7 +209,8 @@ ChordSet traceChords(const PatchMesh& mesh, std::vector<char>& isAnchor) {
   return set;
 }
 
-void matchChords(const PatchMesh& mesh, const MeshPoints& points, ChordSet& chords) {
+void matchChords(const PatchMesh& mesh, const MeshPoints& points, ChordSet& chords, double matchDistance) {
+  chords.pairDistance = matchDistance * mesh.diagonal;
   using Key = std::array<int, 4>;  // sorted end points, sorted patches
   auto keyOf = [](int p, int q, int l, int r) {
     return Key{std::min(p, q), std::max(p, q), std::min(l, r), std::max(l, r)};

@@ -7,9 +7,15 @@
 
 #include "symremesh/core/surface_mesh.h"
 
+#include "symremesh/core/parallel.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -40,12 +46,13 @@ std::string ValidityCheck::summary() const {
   s << nonManifoldEdges << " non-manifold edges, " << nonManifoldVertices << " non-manifold vertices, "
     << wrongBorderEdges << " wrong border edges, " << topologyMismatches << " topology mismatches, "
     << degenerateFaces << " degenerate faces, " << folds << " folds, " << selfIntersections
-    << " self-intersections";
+    << " self-intersections, " << deviatingPatches
+    << " patches off the surface";
   return s.str();
 }
 
 ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
-                            const DualMesh& dual, bool selfIntersections) {
+                            const DualMesh& dual, bool selfIntersections, double maxDeviation) {
   ValidityCheck check;
   const int nf = static_cast<int>(dual.faces.size());
   std::vector<char> badFace(nf, 0);
@@ -246,6 +253,36 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
     } else {
       check.nonManifoldEdges += 1;  // refused by the half-edge structure
       std::fill(badFace.begin(), badFace.end(), 1);
+    }
+  }
+
+  // Phase 6: lost features, once everything else holds: per patch, the mesh vertex farthest from
+  // the output if it lies beyond maxDeviation x the diagonal (an ear cut off at its base).
+  if (maxDeviation > 0.0 && nf > 0 && check.valid() && badPatches.empty()) {
+    std::vector<Kernel::Triangle_3> triangles;
+    triangles.reserve(nf);
+    for (const auto& t : dual.faces) {
+      triangles.emplace_back(toPoint3(points.points[t[0]].position), toPoint3(points.points[t[1]].position),
+                             toPoint3(points.points[t[2]].position));
+    }
+    using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Kernel::Triangle_3>::const_iterator>;
+    CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(triangles.cbegin(), triangles.cend());
+    tree.accelerate_distance_queries();
+    std::vector<double> distance(mesh.numVertices(), 0.0);
+    parallelFor(mesh.numVertices(), [&](std::size_t v) {
+      distance[v] = std::sqrt(tree.squared_distance(toPoint3(mesh.positions[v])));
+    }, /*grain=*/512);
+    const double limit = maxDeviation * mesh.diagonal;
+    std::vector<int> farthest(mesh.patches.size(), -1);
+    for (int v = 0; v < mesh.numVertices(); ++v) {
+      if (distance[v] <= limit || mesh.vertexFaceStart[v] == mesh.vertexFaceStart[v + 1]) continue;
+      const int patch = mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]];
+      if (farthest[patch] < 0 || distance[v] > distance[farthest[patch]]) farthest[patch] = v;
+    }
+    for (int patch = 0; patch < static_cast<int>(farthest.size()); ++patch) {
+      if (farthest[patch] < 0) continue;
+      check.deviatingPatches += 1;
+      check.farVertices.push_back(farthest[patch]);
     }
   }
 
@@ -474,8 +511,18 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     }
   };
 
-  // Phase 1a: each side of a fold gets a point where the fold lies.
+  // Phase 1a: each side of a fold gets a point where the fold lies; a patch that lost a feature
+  // gets one at its vertex farthest from the output.
   for (int f : check.foldFaces) refineAtFace(f);
+  for (int v : check.farVertices) {
+    const int patch = mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]];
+    if (points.pointOfVertex[v] >= 0) continue;
+    if (labels.flooded[v]) {
+      addInterior(patch, v);
+    } else if (chords.chordOfVertex[v] >= 0) {
+      insertChordPoint(mesh, chords, points, chords.chordOfVertex[v], chords.indexOnChord[v]);
+    }
+  }
 
   // Phase 1b: points of intersecting faces go back onto the surface first (their mesh vertex);
   // patches where that happened are checked again before they are refined.

@@ -12,9 +12,13 @@
 #include "symremesh/remesh/triangulate.h"
 
 #include <chrono>
+#include <optional>
+#include <utility>
 
 namespace symremesh {
 namespace {
+
+constexpr int kDeviationRounds = 8;  // refinement rounds spent on lost features at most
 
 SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
   IndexedMesh out;
@@ -41,6 +45,7 @@ void MeshingOptions::validate() const {
   if (!(minPatchFraction >= 0.0 && minPatchFraction < 1.0))
     throw UsageError("meshing: minPatchFraction must be in [0, 1)");
   if (maxRepairRounds < 0) throw UsageError("meshing: maxRepairRounds must be >= 0");
+  if (!(maxDeviation >= 0.0)) throw UsageError("meshing: maxDeviation must be >= 0");
 }
 
 MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
@@ -59,7 +64,7 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   std::vector<char> isAnchor = findAnchorVertices(mesh, options.planeAnchors);
   ChordSet chords = traceChords(mesh, isAnchor);
   MeshPoints points = placeAnchors(mesh, isAnchor, options.anchorMatchDistance);
-  matchChords(mesh, points, chords);
+  matchChords(mesh, points, chords, options.anchorMatchDistance);
   report.anchors = points.size();
   for (const MeshPoint& p : points.points) report.mirroredAnchors += p.partner >= 0 ? 1 : 0;
   placeSecondaryPoints(mesh, options.chordError, options.dihedralWeight, chords, points);
@@ -75,6 +80,8 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   bool inputChecked = false;
   // A follower that breaks while its lead does not stops copying the lead.
   std::vector<char> replayAllowed(mesh.patches.size(), 1);
+  std::optional<std::pair<MeshPoints, DualMesh>> lastValid;  // valid but for lost features
+  int deviationRounds = 0;
   for (int round = 0;; ++round) {
     mirrorPartners(mesh, points);
     const VertexLabels labels = labelVertices(mesh, chords, points);
@@ -82,11 +89,19 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     mirrorFollowingPatches(mesh, chords, points, dual, replayAllowed);
     if (options.flipEdges) report.flips += flipEdgesPerPatch(mesh, points, dual);
     report.collapses += collapseDegenerateFaces(mesh, points, dual);
-    ValidityCheck check = checkDualMesh(mesh, chords, points, dual, checkIntersections);
+    ValidityCheck check = checkDualMesh(mesh, chords, points, dual, checkIntersections, options.maxDeviation);
     report.repairRounds = round;
     if (check.valid()) {
       report.valid = true;
       break;
+    }
+    // Valid but for a lost feature: keep this mesh, refine a few rounds, and come back to it if
+    // the refinement breaks what the repair cannot mend.
+    ValidityCheck withoutDeviation = check;
+    withoutDeviation.deviatingPatches = 0;
+    if (withoutDeviation.valid()) {
+      lastValid.emplace(points, dual);
+      if (++deviationRounds > kDeviationRounds) break;
     }
     {
       std::vector<char> bad(mesh.patches.size(), 0);
@@ -109,12 +124,19 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     }
     if (round >= options.maxRepairRounds ||
         repairAtDefects(mesh, labels, check, chords, points, repair) == 0) {
+      if (lastValid) break;
       report.notes.push_back("repair did not converge (" + check.summary() +
                              "): the output is the input mesh");
       report.fellBackToInput = true;
       break;
     }
     reportProgress(progress, "meshing", 0.3 + 0.6 * round / (options.maxRepairRounds + 1.0));
+  }
+  if (!report.valid && !report.fellBackToInput && lastValid) {
+    points = std::move(lastValid->first);
+    dual = std::move(lastValid->second);
+    report.valid = true;
+    report.notes.push_back("some patches stay farther than maxDeviation from the input");
   }
   report.repairsAddedPoints = repair.addedPoints;
   report.repairsRetriangulated = repair.retriangulated;

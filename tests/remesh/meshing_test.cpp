@@ -8,6 +8,7 @@
 #include "test_paths.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/detect/detect.h"
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/repair.h"
 #include "symremesh/remesh/meshing.h"
@@ -244,6 +245,30 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
       if (!jittered) EXPECT_EQ(mirrored, 1.0);
     }
   }
+}
+
+// The bunny at 30 proxies with its (partial) left-right plane: its ears are not mirror images,
+// and one ear's patch used to be capped at its base (Hausdorff distance 21 % of the diagonal).
+// The lost-feature check puts a point at the vertex farthest from the output instead.
+TEST(RemeshSurface, NoFeatureIsLostOnTheBunny) {
+  if (underSanitizer()) GTEST_SKIP() << "slow under the sanitizers";
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "stanford-bunny.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  DetectOptions detect;  // as `symremesh run --max-planes 1`: the plane with its face support
+  detect.maxPlanes = 1;
+  const std::vector<SymmetryPlane> planes = detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  ASSERT_EQ(planes.size(), 1u);
+  RemeshOptions options;
+  options.partition.proxies = 30;
+  const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+  ASSERT_TRUE(r.meshing.valid);
+  EXPECT_FALSE(r.meshing.fellBackToInput);
+  EvaluateOptions fast;
+  fast.samples = 30000;
+  fast.selfIntersections = false;
+  const EvaluateResult e = evaluate(toIndexedMesh(repaired.mesh), toIndexedMesh(r.mesh), {}, fast);
+  EXPECT_LT(e.hausdorff, 0.08);
+  EXPECT_LT(e.rmsd, 0.015);
 }
 
 TEST(RemeshSurface, PlainModeOnARealMesh) {

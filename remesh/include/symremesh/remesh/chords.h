@@ -8,6 +8,7 @@
 
 #include "symremesh/remesh/anchors.h"
 
+#include <limits>
 #include <vector>
 
 namespace symremesh {
@@ -27,14 +28,20 @@ struct ChordSet {
   std::vector<Chord> chords;
   std::vector<int> chordOfVertex;  // per vertex: chord whose interior it lies in, or -1
   std::vector<int> indexOnChord;   // per vertex: its index in that chord's path
+  // Farthest a chord vertex may lie from the reflected point it is paired with (mesh units; set
+  // by matchChords): corresponding chords of halves that are not mirror images (a bunny's ears)
+  // must not pair their points, or mirroring would put both in mid-air.
+  double pairDistance = std::numeric_limits<double>::infinity();
 };
 
 // Traces the chords between anchors. A boundary cycle without anchors gets one (the vertex
 // farthest from the cycle's centroid, and its mirror images), which is why `isAnchor` is in-out.
 ChordSet traceChords(const PatchMesh& mesh, std::vector<char>& isAnchor);
 
-// Pairs chords whose endpoints correspond and whose patches reflect onto each other.
-void matchChords(const PatchMesh& mesh, const MeshPoints& points, ChordSet& chords);
+// Pairs chords whose endpoints correspond and whose patches reflect onto each other; their points
+// pair only within `matchDistance` x the diagonal of the reflected point (infinite: always).
+void matchChords(const PatchMesh& mesh, const MeshPoints& points, ChordSet& chords,
+                 double matchDistance = std::numeric_limits<double>::infinity());
 
 // Adds the secondary points of every chord (relative split threshold `chordError`, dihedral
 // weighting optional); closed chords get at least two, parallel chords at least one.

@@ -3,7 +3,10 @@
 // self-intersections). The checks: every directed edge once, every undirected edge in at most two
 // faces, one fan per vertex, border edges exactly on the mesh borders' chords, per component one
 // piece with the input's Euler characteristic, no face of height below kDegenerateHeight x diagonal,
-// no intersecting faces (CGAL PMP). The repair adds points where the dual broke — interior points
+// no intersecting faces (CGAL PMP), no fold (a triangle two patches both produced), and, once all
+// that holds, no mesh vertex farther than maxDeviation from the output (a lost feature). The
+// repair adds points where the dual broke — a point inside each side of a fold, at the vertex of a
+// lost feature, at the mesh face behind an intersecting triangle, interior points
 // at the farthest vertex of the broken cells, chord points on long chord pieces, mirrored when the
 // patch has a mirror — so the broken proxy is re-triangulated finer; a proxy that keeps breaking
 // falls back to all of its vertices (its original triangles).
@@ -25,6 +28,8 @@ struct ValidityCheck {
   int topologyMismatches = 0;  // components split, merged, lost or with another Euler characteristic
   int degenerateFaces = 0;
   int folds = 0;               // triangles two patches produced with opposite orientations
+  int deviatingPatches = 0;    // patches with a vertex beyond maxDeviation from the output
+  std::vector<int> farVertices;  // per deviating patch, its vertex farthest from the output
   int selfIntersections = 0;   // intersecting face pairs
   std::vector<int> badPatches; // sorted, unique
   std::vector<int> badPoints;  // sorted, unique
@@ -34,7 +39,8 @@ struct ValidityCheck {
 
   bool valid() const {
     return nonManifoldEdges == 0 && nonManifoldVertices == 0 && wrongBorderEdges == 0 &&
-           topologyMismatches == 0 && degenerateFaces == 0 && folds == 0 && selfIntersections == 0;
+           topologyMismatches == 0 && degenerateFaces == 0 && folds == 0 &&
+           selfIntersections == 0 && deviatingPatches == 0;
   }
   std::string summary() const;
 };
@@ -42,7 +48,7 @@ struct ValidityCheck {
 // Checks `dual` (positions from `points`). Self-intersections are only tested (when
 // `selfIntersections`) once the combinatorial checks pass.
 ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
-                            const DualMesh& dual, bool selfIntersections = true);
+                            const DualMesh& dual, bool selfIntersections = true, double maxDeviation = 0.0);
 
 // Collapses the shortest edge of every degenerate face where the link condition allows it (the
 // point of higher rank merges into the other, so mirrored faces collapse alike); returns the

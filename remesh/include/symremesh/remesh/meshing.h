@@ -22,8 +22,11 @@ struct MeshingOptions {
                                // proxies instead of 779)
   double minPatchFraction = 0.1;  // patches with fewer faces than this x the mean per patch (and
                                   // at least 4) merge into a neighbour before meshing; 0 = never
-  double anchorMatchDistance = 0.01;  // max distance of a corresponding anchor from the reflected
+  double anchorMatchDistance = 0.01;  // max distance of a corresponding anchor (or chord point) from the reflected
                                       // one, fraction of the bounding-box diagonal
+  double maxDeviation = 0.05;  // a mesh vertex farther than this x the diagonal from the output
+                               // marks a lost feature (an ear cut at its base): its patch gets a
+                               // point there; 0 = not checked
   int maxRepairRounds = 60;    // validity repair rounds before falling back to the input mesh
   bool checkSelfIntersections = true;  // CGAL PMP self-intersection test of the output
 
