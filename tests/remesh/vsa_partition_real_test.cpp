@@ -4,6 +4,7 @@
 #include "symremesh/remesh/vsa_partition.h"
 
 #include "shapes.h"
+#include "symremesh/pipeline/demo_model.h"
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/repair.h"
 #include "symremesh/remesh/mirror_map.h"
@@ -73,6 +74,24 @@ TEST(VsaPartitionPartial, PairsWhereSymmetricAndNotWhereNot) {
   };
   EXPECT_LT(mirroredFraction(p, nearBump), 0.1);
   EXPECT_GT(mirroredFraction(p, farFromBump), 0.9);
+}
+
+// The paper's Figure 5 on the demo model: the mask's chin gash (x > 0 only) stays unpaired
+// while the rest of the face pairs. At 150 proxies (the gash is ~0.03 wide: at 50 it is below the
+// proxies' size and is absorbed by a symmetric proxy) measured 0 % paired within 0.035 of the
+// gash or of its mirror image, 91 % elsewhere.
+TEST(VsaPartitionReal, DemoMaskGashStaysUnpaired) {
+  if (sanitized()) GTEST_SKIP() << "slow under the sanitizers";
+  const SurfaceMesh mesh = repairMesh(makeDemoMask(DemoModelOptions{})).mesh;
+  PartitionOptions o;
+  o.proxies = 150;
+  const PartitionResult r = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, o);
+  // The gash centre on the surface (demo_model.cpp: lambda 0.2, beta -0.72) and its mirror image.
+  const Vec3 gash(0.089, -0.662, 0.584), image(-0.089, -0.662, 0.584);
+  auto near = [&](const Vec3& c) { return (c - gash).norm() < 0.035 || (c - image).norm() < 0.035; };
+  auto far = [&](const Vec3& c) { return (c - gash).norm() > 0.2 && (c - image).norm() > 0.2; };
+  EXPECT_LT(mirroredFraction(r.partition, near), 0.2);
+  EXPECT_GT(mirroredFraction(r.partition, far), 0.8);
 }
 
 TEST(VsaPartitionReal, FaceScanPairsAboutItsMirrorPlane) {
