@@ -151,6 +151,7 @@ struct BenchOptions {
   int threads = 0;
   int samples = 100000;
   std::string rows;  // comma-separated keys; empty = all
+  int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
 };
 
 void progress(const std::string& line) { std::cerr << "[table1] " << line << std::endl; }
@@ -473,6 +474,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(100, 10000000));
   app.add_option("--rows", o.rows,
                  "comma-separated rows: bunny,igea,teapot,maxplanck,mask,nefertiti,sacrum (default all)");
+  app.add_option("--proxies", o.proxies,
+                 "override the rows' proxy counts (ours K, CGAL K and 2K; 0 = Table 1's)")
+      ->check(CLI::Range(0, 1000000));
   CLI11_PARSE(app, argc, argv);
 
   std::string command;
@@ -492,6 +496,8 @@ int main(int argc, char** argv) {
       }
       specs = chosen;
     }
+    if (o.proxies > 0)
+      for (RowSpec& spec : specs) spec.proxies = o.proxies;
 
     // Phase 2: measure every row.
     RunLoad load;
