@@ -487,9 +487,22 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     if (bestChord >= 0) insertChordPoint(mesh, chords, points, bestChord, bestIndex);
   };
 
+  // A free vertex becomes a point (interior, or on its chord), counted as a refinement of `patch`.
+  std::vector<char> refined(mesh.patches.size(), 0);
+  auto pointAtVertex = [&](int v, int patch) {
+    if (points.pointOfVertex[v] >= 0) return false;
+    if (labels.flooded[v]) {
+      addInterior(mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]], v);
+    } else if (chords.chordOfVertex[v] >= 0) {
+      insertChordPoint(mesh, chords, points, chords.chordOfVertex[v], chords.indexOnChord[v]);
+    } else {
+      return false;
+    }
+    refined[patch] = 1;
+    return true;
+  };
   // A point at a vertex of the mesh face that produced a broken output triangle (a free interior
   // vertex, the farthest from its point; else a free chord vertex): that triangle splits in three.
-  std::vector<char> refined(mesh.patches.size(), 0);
   auto refineAtFace = [&](int f) {
     int best = -1;
     for (int v : mesh.triangles[f]) {
@@ -497,32 +510,17 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       if (best < 0 || labels.distance[v] > labels.distance[best]) best = v;
     }
     if (best >= 0) {
-      addInterior(mesh.facePatch[f], best);
-      refined[mesh.facePatch[f]] = 1;
+      pointAtVertex(best, mesh.facePatch[f]);
       return;
     }
-    for (int v : mesh.triangles[f]) {
-      const int c = chords.chordOfVertex[v];
-      if (points.pointOfVertex[v] < 0 && c >= 0) {
-        insertChordPoint(mesh, chords, points, c, chords.indexOnChord[v]);
-        refined[mesh.facePatch[f]] = 1;
-        return;
-      }
-    }
+    for (int v : mesh.triangles[f])
+      if (pointAtVertex(v, mesh.facePatch[f])) return;
   };
 
   // Phase 1a: each side of a fold gets a point where the fold lies; a patch that lost a feature
   // gets one at its vertex farthest from the output.
   for (int f : check.foldFaces) refineAtFace(f);
-  for (int v : check.farVertices) {
-    const int patch = mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]];
-    if (points.pointOfVertex[v] >= 0) continue;
-    if (labels.flooded[v]) {
-      addInterior(patch, v);
-    } else if (chords.chordOfVertex[v] >= 0) {
-      insertChordPoint(mesh, chords, points, chords.chordOfVertex[v], chords.indexOnChord[v]);
-    }
-  }
+  for (int v : check.farVertices) pointAtVertex(v, mesh.facePatch[mesh.vertexFaces[mesh.vertexFaceStart[v]]]);
 
   // Phase 1b: points of intersecting faces go back onto the surface first (their mesh vertex);
   // patches where that happened are checked again before they are refined.
@@ -535,9 +533,9 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       moved[mesh.facePatch[mesh.vertexFaces[i]]] = 1;
     }
   };
-  for (int p : check.intersectingPoints) {
+  auto revertToVertex = [&](int p) {
     MeshPoint& point = points.points[p];
-    if (point.atVertex) continue;
+    if (point.atVertex) return;
     point.atVertex = true;
     point.position = mesh.positions[point.vertex];
     state.revertedPoints += 1;
@@ -550,7 +548,8 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       markMoved(image.vertex);
     }
     point.partner = point.plane = -1;
-  }
+  };
+  for (int p : check.intersectingPoints) revertToVertex(p);
   // Phase 1c: intersecting triangles whose points were already back on the surface split where
   // they came from.
   for (int f : check.intersectingFaces)
@@ -562,21 +561,7 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     state.retriangulated += 1;
     if (level > kFallbackLevel + 1) {
       // Phase 4: geometry still broken with every vertex a point: back to the input positions.
-      for (int p : check.badPoints) {
-        MeshPoint& point = points.points[p];
-        if (point.atVertex) continue;
-        point.position = mesh.positions[point.vertex];
-        point.atVertex = true;
-        state.revertedPoints += 1;
-        markMoved(point.vertex);
-        if (point.partner >= 0 && point.partner != p) {
-          MeshPoint& image = points.points[point.partner];
-          image.position = mesh.positions[image.vertex];
-          image.atVertex = true;
-          image.partner = image.plane = -1;
-        }
-        point.partner = point.plane = -1;
-      }
+      for (int p : check.badPoints) revertToVertex(p);
       continue;
     }
     if (level > kFallbackLevel) {
