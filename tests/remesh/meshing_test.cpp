@@ -23,6 +23,14 @@ const Plane kPlaneX(Vec3::UnitX(), 0.0);
 
 bool underSanitizer() { return std::getenv("SYMREMESH_SANITIZE") != nullptr; }
 
+// Accuracy figures only: fewer samples, no self-intersection test (validity is checked apart).
+EvaluateOptions fastEvaluation() {
+  EvaluateOptions options;
+  options.samples = 30000;
+  options.selfIntersections = false;
+  return options;
+}
+
 MeshingResult meshOf(const Partition& partition, const MeshingOptions& options = {}) {
   return extractMesh(partition, options);
 }
@@ -198,9 +206,7 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
   const RepairResult repaired = repairMesh(readMeshFile(path));
   SymmetryPlane plane;  // the plane symremesh detect finds on this mesh
   plane.plane = Plane(Vec3(0.99995498, -0.00880215, -0.00354486).normalized(), 27.9071146);
-  EvaluateOptions fast;
-  fast.samples = 30000;
-  fast.selfIntersections = false;
+  const EvaluateOptions fast = fastEvaluation();
   const IndexedMesh input = toIndexedMesh(repaired.mesh);
   RemeshOptions options;
   options.partition.proxies = underSanitizer() ? 100 : 600;
@@ -263,9 +269,7 @@ TEST(RemeshSurface, NoFeatureIsLostOnTheBunny) {
   const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
   ASSERT_TRUE(r.meshing.valid);
   EXPECT_FALSE(r.meshing.fellBackToInput);
-  EvaluateOptions fast;
-  fast.samples = 30000;
-  fast.selfIntersections = false;
+  const EvaluateOptions fast = fastEvaluation();
   const EvaluateResult e = evaluate(toIndexedMesh(repaired.mesh), toIndexedMesh(r.mesh), {}, fast);
   EXPECT_LT(e.hausdorff, 0.08);
   EXPECT_LT(e.rmsd, 0.015);
