@@ -67,6 +67,13 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--alpha", p.alpha, "position weight of the combined metric (0 = pure L2,1)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--seed", p.seed, "seed of the deterministic seeding")->capture_default_str();
+  MeshingOptions& m = o.remeshOptions.meshing;
+  cmd->add_option("--chord-error", m.chordError,
+                  "secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  cmd->add_option("--max-deviation", m.maxDeviation,
+                  "a mesh vertex farther than this x the bbox diagonal from the output gets a point (0 = unchecked)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
 }
 

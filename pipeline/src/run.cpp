@@ -236,7 +236,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                         {"warnings", remeshed.partition.warnings},
                         {"timings", toJson(remeshed.timings)}};
     const MeshingReport& m = remeshed.meshing;
-    report["meshing"] = {{"anchors", m.anchors},
+    report["meshing"] = {{"chord_error", o.remeshOptions.meshing.chordError},
+                         {"max_deviation", o.remeshOptions.meshing.maxDeviation},
+                         {"anchors", m.anchors},
                          {"mirrored_anchors", m.mirroredAnchors},
                          {"secondary_points", m.secondaryPoints},
                          {"flips", m.flips},

@@ -1,7 +1,7 @@
 // Chords and secondary points. Paper §3.3 (secondary points on proxy boundaries, corresponding
 // boundaries get corresponding points, found as the nearest symmetric vertex); REFERENCE.md §3.
-// CGAL's VSA subdivides chords the same way (distance to the chord relative to its length,
-// optionally weighted by the sine of the dihedral angle).
+// CGAL's VSA subdivides chords the same way; its default threshold is absolute too (5 x the mean
+// edge length), ours is a fraction of the bounding-box diagonal, independent of the tessellation.
 #include "symremesh/remesh/chords.h"
 
 #include <algorithm>
@@ -54,8 +54,8 @@ int mirrorIndexOnChord(const PatchMesh& mesh, const ChordSet& chords, int chord,
   return best;
 }
 
-// Splits path range [i, j] of a chord at the farthest vertex while the weighted relative distance
-// exceeds the threshold (or when `force`); appends the split indices.
+// Splits path range [i, j] of a chord at the farthest vertex while its weighted distance from the
+// segment exceeds `threshold` (mesh units), or when `force`; appends the split indices.
 void splitRange(const PatchMesh& mesh, const Chord& chord, int i, int j, double threshold,
                 double weight, bool force, std::vector<int>& out) {
   if (j - i < 2) return;
@@ -71,8 +71,7 @@ void splitRange(const PatchMesh& mesh, const Chord& chord, int i, int j, double 
     }
   }
   if (maxDistance <= 0.0) farthest = (i + j) / 2;
-  const double length = (b - a).norm();
-  if (!force && weight * maxDistance <= threshold * length) return;
+  if (!force && weight * maxDistance <= threshold) return;
   out.push_back(farthest);
   splitRange(mesh, chord, i, farthest, threshold, weight, false, out);
   splitRange(mesh, chord, farthest, j, threshold, weight, false, out);
@@ -283,6 +282,7 @@ void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedra
       continue;
     }
     // Phase 2b: recursive split of a leading chord.
+    const double threshold = chordError * mesh.diagonal;
     double weight = 1.0;
     if (dihedralWeight && chord.right >= 0) {
       // sin of the dihedral bend, and full weight past 90 degrees: a fold (a thin ear, normals
@@ -303,11 +303,11 @@ void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedra
       }
       if (last >= 2) {
         splits.push_back(farthest);
-        splitRange(mesh, chord, 0, farthest, chordError, weight, false, splits);
-        splitRange(mesh, chord, farthest, last, chordError, weight, false, splits);
+        splitRange(mesh, chord, 0, farthest, threshold, weight, false, splits);
+        splitRange(mesh, chord, farthest, last, threshold, weight, false, splits);
       }
     } else {
-      splitRange(mesh, chord, 0, last, chordError, weight, false, splits);
+      splitRange(mesh, chord, 0, last, threshold, weight, false, splits);
     }
     for (int i : splits) insertSorted(chord.pointIndices, i);
     // Phase 3: enforce the minimum by splitting the longest splittable piece.
@@ -327,7 +327,7 @@ void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedra
       }
       if (bestPiece < 0) break;
       std::vector<int> forced;
-      splitRange(mesh, chord, chord.pointIndices[bestPiece], chord.pointIndices[bestPiece + 1], chordError,
+      splitRange(mesh, chord, chord.pointIndices[bestPiece], chord.pointIndices[bestPiece + 1], threshold,
                  weight, true, forced);
       insertSorted(chord.pointIndices, forced.front());
     }

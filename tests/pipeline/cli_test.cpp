@@ -76,6 +76,8 @@ TEST_F(Cli, HelpVersionAndUsageErrors) {
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --proxies 0").code, 2);
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --proxies many").code, 2);
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --alpha 2").code, 2);
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --chord-error 0").code, 2);
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --max-deviation -1").code, 2);
   EXPECT_EQ(run("detect " + path("m.obj") + " -o " + path("p.json") + " --grid 4").code, 2);
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.ply") + " --plane 1,0,0").code, 2);
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.stl")).code, 2);
@@ -148,6 +150,18 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   const auto j = nlohmann::json::parse(e.out);
   EXPECT_LT(j["rmsd"].get<double>(), 1e-12);
   EXPECT_EQ(j["symmetry_error"].size(), 1u);
+  // --chord-error reaches the meshing and the report: a finer threshold gives more points.
+  auto secondaryPoints = [&](const std::string& chordError) {
+    const std::string report = path("chords-" + chordError + ".json");
+    const Outcome c = run("--quiet remesh " + path("mask.ply") + " -o " + path("chords-" + chordError + ".obj") +
+                          " --proxies 20 --iterations 10 --plane 1,0,0,0 --chord-error " + chordError +
+                          " --report " + report);
+    EXPECT_EQ(c.code, 0) << c.err;
+    const auto r = nlohmann::json::parse(slurp(report));
+    EXPECT_DOUBLE_EQ(r["meshing"]["chord_error"].get<double>(), std::stod(chordError));
+    return r["meshing"]["secondary_points"].get<int>();
+  };
+  EXPECT_GT(secondaryPoints("0.002"), secondaryPoints("0.2"));
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an

@@ -1,7 +1,7 @@
 // Chords and secondary points (paper §3.3; REFERENCE.md §3). A chord is a path of boundary edges
 // between two anchors (equal for a closed chord); its secondary points come from a recursive split
-// at the vertex farthest from the chord segment, while that distance relative to the chord length
-// (optionally times the sine of the dihedral angle between its two patches) exceeds a threshold.
+// at the vertex farthest from the chord segment, while that distance (optionally times the sine of
+// the dihedral angle between its two patches) exceeds a fraction of the bounding-box diagonal.
 // Corresponding chords (endpoints and patches mirror images) get corresponding, exactly mirrored
 // secondary points: the nearest symmetric vertex on the partner chord.
 #pragma once
@@ -43,7 +43,7 @@ ChordSet traceChords(const PatchMesh& mesh, std::vector<char>& isAnchor);
 void matchChords(const PatchMesh& mesh, const MeshPoints& points, ChordSet& chords,
                  double matchDistance = std::numeric_limits<double>::infinity());
 
-// Adds the secondary points of every chord (relative split threshold `chordError`, dihedral
+// Adds the secondary points of every chord (split threshold `chordError` x the diagonal, dihedral
 // weighting optional); closed chords get at least two, parallel chords at least one.
 void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedralWeight,
                           ChordSet& chords, MeshPoints& points);

@@ -12,7 +12,12 @@
 namespace symremesh {
 
 struct MeshingOptions {
-  double chordError = 0.2;     // secondary point split threshold, relative to the chord length
+  double chordError = 0.02;    // secondary points: a chord splits at its farthest vertex while
+                               // that vertex is farther than this x the bbox diagonal from it.
+                               // Absolute, as CGAL's default (5 x the mean edge length): relative
+                               // to the chord length (0.2 before) short zigzag chords split down to
+                               // single edges and long curved ones not at all (bunny, 30 proxies,
+                               // CGAL's partition: 406 faces, RMSD 1.12e-2; now 230, 8.8e-3)
   bool dihedralWeight = true;  // weight the split distance by sin of the dihedral angle
   bool flipEdges = true;       // per-proxy edge flips after the dual triangulation
   bool planeAnchors = false;   // every split vertex on a plane between two patches becomes an
