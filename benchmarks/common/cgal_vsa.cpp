@@ -2,6 +2,7 @@
 #include "symremesh/bench/cgal_vsa.h"
 
 #include <CGAL/Variational_shape_approximation.h>
+#include <boost/property_map/function_property_map.hpp>
 
 #include <array>
 #include <iterator>
@@ -17,10 +18,12 @@ struct CgalVsa::Impl {
   explicit Impl(const SurfaceMesh& mesh)
       : points(get(boost::vertex_point, const_cast<SurfaceMesh&>(mesh))),
         metric(mesh, points),
-        approximation(mesh, points, metric) {}
+        approximation(mesh, points, metric),
+        faces(mesh.number_of_faces()) {}
   VertexPointMap points;
   Metric metric;
   Approximation approximation;
+  std::size_t faces;
 };
 
 CgalVsa::CgalVsa(const SurfaceMesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
@@ -37,6 +40,16 @@ void CgalVsa::run(int iterations) { impl_->approximation.run(static_cast<std::si
 bool CgalVsa::extractMesh() { return impl_->approximation.extract_mesh(CGAL::parameters::all_default()); }
 
 std::size_t CgalVsa::proxies() const { return impl_->approximation.number_of_proxies(); }
+
+double CgalVsa::totalError() { return CGAL::to_double(impl_->approximation.compute_total_error()); }
+
+std::vector<int> CgalVsa::faceProxies() const {
+  std::vector<int> out(impl_->faces, -1);
+  auto sink = boost::make_function_property_map<SurfaceMesh::Face_index, int&>(
+      [&out](SurfaceMesh::Face_index f) -> int& { return out[f.idx()]; });
+  impl_->approximation.proxy_map(sink);
+  return out;
+}
 
 IndexedMesh CgalVsa::output() const {
   std::vector<Point3> anchors;

@@ -29,6 +29,7 @@
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/repair.h"
 #include "symremesh/remesh/remesh.h"
+#include "symremesh/remesh/vsa_partition.h"
 
 #include <CGAL/version.h>
 #include <CLI/CLI.hpp>
@@ -99,6 +100,7 @@ struct CgalRun {
   std::size_t proxies = 0;        // as CGAL reports them
   bool polygonMesh = false;       // extract_mesh's own verdict (is_polygon_soup_a_polygon_mesh)
   IndexedMesh output;             // anchors and indexed triangles
+  std::vector<int> faceProxy;     // CGAL's partition, per face
 };
 
 CgalRun runCgalVsa(const SurfaceMesh& mesh, int proxies, int iterations) {
@@ -112,6 +114,7 @@ CgalRun runCgalVsa(const SurfaceMesh& mesh, int proxies, int iterations) {
   r.wholeSeconds = secondsSince(start);
   r.proxies = approximation.proxies();
   r.output = approximation.output();
+  r.faceProxy = approximation.faceProxies();
   return r;
 }
 
@@ -126,6 +129,11 @@ struct MethodFigures {
   long outputFaces = 0;
   std::string remark;        // appended to the validity cell, e.g. a meshing fallback
   std::optional<EvaluateResult> evaluation;
+  // CGAL only: our meshing (extractMesh) of CGAL's partition, the meshing compared alone.
+  std::optional<EvaluateResult> oursOnPartition;
+  long oursOnPartitionFaces = 0;
+  double oursOnPartitionSeconds = 0.0;
+  std::string oursOnPartitionRemark;
 };
 
 struct RowResult {
@@ -172,6 +180,13 @@ MethodFigures measureCgal(const SurfaceMesh& mesh, const IndexedMesh& input, int
         m.proxies = static_cast<long>(r.proxies);
         m.outputFaces = static_cast<long>(r.output.numFaces());
         if (r.output.numFaces() > 0) m.evaluation = evaluate(input, r.output, planes, eval);
+        const auto start = Clock::now();
+        const MeshingResult ours =
+            extractMesh(partitionFromLabels(mesh, r.faceProxy, static_cast<int>(r.proxies)), MeshingOptions{});
+        m.oursOnPartitionSeconds = secondsSince(start);
+        m.oursOnPartitionFaces = static_cast<long>(ours.mesh.number_of_faces());
+        m.oursOnPartition = evaluate(input, toIndexedMesh(ours.mesh), planes, eval);
+        if (ours.report.fellBackToInput) m.oursOnPartitionRemark = "**meshing fell back to the input**";
       }
     }
     m.ran = true;
@@ -414,6 +429,30 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
     s << "| " << r.spec.model << " | " << (r.planes.empty() ? "—" : sci(r.inputSymmetryError))
       << " | " << qualityCells(r.ours) << " | " << qualityCells(r.cgalSame) << " | "
       << qualityCells(r.cgalDouble) << " |\n";
+  }
+
+  // Meshing alone: CGAL's partitions meshed by CGAL and by us.
+  s << "\n### The meshing alone: CGAL's partitions triangulated by CGAL's `extract_mesh` and by ours\n\n";
+  s << "The same CGAL partition (K and 2K proxies, plain L2,1) through both meshers, so the columns"
+       " differ only by anchors, secondary points and triangulation. Ours: `extractMesh` with its"
+       " defaults, the validity repair included (its seconds are ours alone).\n\n";
+  s << "| model | CGAL K partition: CGAL faces | CGAL RMSD | CGAL validity | our faces | our RMSD"
+       " | our validity | our meshing s | CGAL 2K partition: CGAL faces | CGAL RMSD | CGAL validity"
+       " | our faces | our RMSD | our validity | our meshing s |\n";
+  s << "|---|---:|---:|---|---:|---:|---|---:|---:|---:|---|---:|---:|---|---:|\n";
+  auto meshingCells = [](const MethodFigures& m) {
+    if (!m.evaluation || !m.oursOnPartition) return std::string("— | — | — | — | — | — | —");
+    MethodFigures ours;
+    ours.evaluation = m.oursOnPartition;
+    ours.remark = m.oursOnPartitionRemark;
+    return std::to_string(m.outputFaces) + " | " + sci(m.evaluation->rmsd) + " | " + validity(m) + " | " +
+           std::to_string(m.oursOnPartitionFaces) + " | " + sci(m.oursOnPartition->rmsd) + " | " +
+           validity(ours) + " | " + seconds(m.oursOnPartitionSeconds);
+  };
+  for (const RowResult& r : rows) {
+    if (!r.skipped.empty()) continue;
+    s << "| " << r.spec.model << " | " << meshingCells(r.cgalSame) << " | " << meshingCells(r.cgalDouble)
+      << " |\n";
   }
 
   // Notes per row.

@@ -647,4 +647,26 @@ PartitionResult partitionSurface(const SurfaceMesh& mesh, const std::vector<Symm
   return result;
 }
 
+Partition partitionFromLabels(const SurfaceMesh& mesh, const std::vector<int>& faceProxy, int numProxies) {
+  const std::size_t n = mesh.number_of_faces();
+  if (faceProxy.size() != n) throw UsageError("partitionFromLabels: one label per face is needed");
+  if (numProxies < 1) throw UsageError("partitionFromLabels: at least one proxy is needed");
+  for (int label : faceProxy)
+    if (label < 0 || label >= numProxies) throw UsageError("partitionFromLabels: a label is out of range");
+  Partition p;
+  p.split.mesh = mesh;
+  p.split.originalFace.resize(n);
+  for (std::size_t f = 0; f < n; ++f) p.split.originalFace[f] = static_cast<int>(f);
+  p.split.vertexOnPlane.assign(mesh.number_of_vertices(), -1);
+  p.faceProxy = faceProxy;
+  p.faceTransform.assign(n, 0);
+  p.faceSymmetry.assign(n, -1);
+  p.proxies.resize(numProxies);
+  const FaceGeometry geometry = computeFaceGeometry(mesh);
+  const VsaMetric metric(geometry, {}, 0.0);
+  refitProxies(metric, bucketFaces(p.faceProxy, numProxies), p.faceTransform, p.proxies);
+  p.energy = totalError(p.proxies);
+  return p;
+}
+
 }  // namespace symremesh

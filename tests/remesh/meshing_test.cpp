@@ -13,6 +13,7 @@
 #include "symremesh/pipeline/repair.h"
 #include "symremesh/remesh/meshing.h"
 #include "symremesh/remesh/remesh.h"
+#include "symremesh/remesh/vsa_partition.h"
 
 #include <cstdlib>
 
@@ -120,6 +121,29 @@ TEST(Meshing, AsymmetricMeshPlainVersusSymmetricMode) {
   // Mirrored anchors are exact mirror images in symmetric mode only.
   EXPECT_LT(symmetryError(toIndexedMesh(symmetric.mesh), kPlaneX, 20000, 3),
             symmetryError(toIndexedMesh(plain.mesh), kPlaneX, 20000, 3));
+}
+
+// An outside partition (labels only, as CGAL's proxy map) is refitted and meshed like our own:
+// the labels of a plain VSA partition give back its proxies and energy, and a valid mesh.
+TEST(Meshing, PartitionFromLabelsMeshesAnOutsidePartition) {
+  const IndexedMesh blob = symmetricBlob(3);
+  PartitionOptions options;
+  options.proxies = 12;
+  options.alpha = 0.0;
+  const Partition own = partitionSurface(toSurfaceMesh(blob), {}, options).partition;
+  const int k = static_cast<int>(own.proxies.size());
+  const Partition outside = partitionFromLabels(own.split.mesh, own.faceProxy, k);
+  ASSERT_EQ(outside.proxies.size(), own.proxies.size());
+  for (int p = 0; p < k; ++p) EXPECT_GT(outside.proxies[p].normal.dot(own.proxies[p].normal), 1.0 - 1e-9) << p;
+  EXPECT_NEAR(outside.energy, own.energy, 1e-9 * own.energy);
+  const MeshingResult r = meshOf(outside);
+  EXPECT_TRUE(r.report.valid);
+  expectValidOutput(blob, r.mesh);
+  std::vector<int> bad = own.faceProxy;
+  bad[0] = k;
+  EXPECT_THROW(partitionFromLabels(own.split.mesh, bad, k), UsageError);
+  bad.pop_back();
+  EXPECT_THROW(partitionFromLabels(own.split.mesh, bad, k), UsageError);
 }
 
 // Islands: two-face patches inside other patches (the outer one an annulus), kept as

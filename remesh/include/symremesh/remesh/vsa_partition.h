@@ -85,4 +85,9 @@ PartitionResult partitionSurface(const SurfaceMesh& mesh, const std::vector<Symm
                                  const PartitionOptions& options,
                                  const ProgressCallback& progress = {});
 
+// A plain partition (no planes) from per-face proxy labels in [0, numProxies), e.g. another VSA's
+// (CGAL's proxy map), with L2,1-fitted proxies, so extractMesh() can triangulate it: the meshing
+// compared on the same partition. Throws UsageError on a label out of range or a size mismatch.
+Partition partitionFromLabels(const SurfaceMesh& mesh, const std::vector<int>& faceProxy, int numProxies);
+
 }  // namespace symremesh
