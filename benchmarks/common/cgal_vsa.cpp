@@ -41,8 +41,6 @@ bool CgalVsa::extractMesh() { return impl_->approximation.extract_mesh(CGAL::par
 
 std::size_t CgalVsa::proxies() const { return impl_->approximation.number_of_proxies(); }
 
-double CgalVsa::totalError() { return CGAL::to_double(impl_->approximation.compute_total_error()); }
-
 std::vector<int> CgalVsa::faceProxies() const {
   std::vector<int> out(impl_->faces, -1);
   auto sink = boost::make_function_property_map<SurfaceMesh::Face_index, int&>(

@@ -23,7 +23,6 @@ class CgalVsa {
   void run(int iterations);       // Lloyd iterations
   bool extractMesh();             // extract_mesh with the defaults; CGAL's "is a polygon mesh" verdict
   std::size_t proxies() const;    // as CGAL reports them
-  double totalError();            // CGAL's L2,1 energy of the current partition
   std::vector<int> faceProxies() const;  // per face (in face index order): its proxy
   IndexedMesh output() const;     // anchors and indexed triangles, after extractMesh()
 
