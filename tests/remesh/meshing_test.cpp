@@ -152,7 +152,7 @@ TEST(Meshing, PartitionFromLabelsMeshesAnOutsidePartition) {
 TEST(Meshing, IslandPatchesGiveAValidMesh) {
   const IndexedMesh blob = symmetricBlob(3);
   std::vector<std::vector<int>> facesOfVertex(blob.positions.size());
-  for (int f = 0; f < blob.numFaces(); ++f)
+  for (int f = 0; f < static_cast<int>(blob.numFaces()); ++f)
     for (int v : blob.triangles[f]) facesOfVertex[v].push_back(f);
   for (int proxies : {3, 6}) {
     SCOPED_TRACE(testing::Message() << proxies << " proxies");
@@ -248,7 +248,7 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
 // mirror-symmetric inputs with their plane (moved rigidly) give an output whose symmetry error is
 // at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6.
 // Halves tessellated differently are only symmetric where a follower patch's chords correspond
-// point for point to its lead's (15 and 27 of 50 pairs here): measured 8.3e-4 and 8.6e-4, so the
+// point for point to its lead's (40 % and 64 % of the faces are mirror images): measured 8.6e-4 and 8.8e-4, so the
 // 1e-4 target is missed there and this only guards against regressions (2e-3).
 TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
   const int levels = underSanitizer() ? 4 : 5;
@@ -272,7 +272,9 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
       const double error = symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3);
       const double mirrored = mirroredFaceFraction(r.mesh, plane.plane, 1e-6 * diagonal);
       EXPECT_LE(error, jittered ? 2e-3 : 1e-4);
-      if (!jittered) EXPECT_EQ(mirrored, 1.0);
+      if (!jittered) {
+        EXPECT_EQ(mirrored, 1.0);
+      }
     }
   }
 }
