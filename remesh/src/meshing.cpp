@@ -57,7 +57,7 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
 
   // Phase 1: the flattened partition.
   reportProgress(progress, "meshing", 0.0);
-  const PatchMesh mesh = buildPatchMesh(partition, options.minPatchFraction);
+  const PatchMesh mesh = buildPatchMesh(partition, options.minPatchFraction, options.mirrorLabels);
   clock.lap("meshing: patches");
 
   // Phase 2: anchors, chords, correspondences, secondary points.

@@ -98,9 +98,95 @@ void absorbSmallPatches(PatchMesh& pm, double fraction) {
   }
 }
 
+// Relabels the supported faces on the negative side of each plane as the mirror image of the
+// positive side: a face takes the mirror patch of the patch its mirror face is in, where both that
+// patch's proxy and the face's current proxy hold a patch on each side and the face fits the new
+// plane about as well (the fit guard: without it Max Planck, whose halves differ by 4.8e-3 of the
+// diagonal, lost 17 % of RMSD at 600 proxies). Two floods over halves
+// tessellated differently leave boundaries that mirror only approximately, so junctions of three
+// patches (anchors) on one side need not have a counterpart on the other; copied labels make the
+// follower side's patch layout the lead side's. Then every patch keeps only its largest
+// edge-connected piece; the other pieces go to the neighbour they share most edges with.
+constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviation <= 2 x the current
+constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
+
+void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::map<long, int>& patchOfKey) {
+  const int nf = pm.numFaces();
+  const int nt = partition.numTransforms();
+  if (partition.planes.empty() || partition.mirrorFace.size() != partition.planes.size()) return;
+  auto patchOf = [&](int proxy, int t) {
+    auto it = patchOfKey.find(static_cast<long>(proxy) * nt + t);
+    return it == patchOfKey.end() ? -1 : it->second;
+  };
+  auto paired = [&](int proxy, int k) { return patchOf(proxy, 0) >= 0 && patchOf(proxy, k + 1) >= 0; };
+  std::vector<int> relabelled = pm.facePatch;
+  for (int f = 0; f < nf; ++f) {
+    const int k = partition.faceSymmetry[f];
+    if (k < 0) continue;
+    const auto& t = pm.triangles[f];
+    const Vec3 c = (pm.positions[t[0]] + pm.positions[t[1]] + pm.positions[t[2]]) / 3.0;
+    if (partition.planes[k].signedDistance(c) >= 0.0) continue;
+    const int g = partition.mirrorFace[k][f];
+    if (g < 0 || partition.faceSymmetry[g] != k || partition.faceTransform[g] != 0) continue;
+    const int lead = partition.faceProxy[g];
+    if (!paired(lead, k) || !paired(partition.faceProxy[f], k)) continue;
+    const int into = patchOf(lead, k + 1);
+    // Not where the halves differ: the face must fit the new patch's plane about as well.
+    const Vec3 n = (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]).normalized();
+    const Proxy& now = partition.proxies[partition.faceProxy[f]];
+    const Proxy& then = partition.proxies[lead];
+    const double fitNow = (n - partition.transformVector(partition.faceTransform[f], now.normal)).squaredNorm();
+    const double fitThen = (n - partition.transformVector(k + 1, then.normal)).squaredNorm();
+    if (fitThen > std::max(kMirrorLabelFit * fitNow, kMirrorLabelMinDeviation)) continue;
+    relabelled[f] = into;
+  }
+  pm.facePatch = std::move(relabelled);
+
+  // Pieces: keep each patch's largest, hand the others to their most-shared neighbour.
+  for (int round = 0; round < 8; ++round) {
+    std::vector<int> piece(nf, -1), pieceSize, piecePatch;
+    for (int f = 0; f < nf; ++f) {
+      if (piece[f] >= 0) continue;
+      const int id = static_cast<int>(pieceSize.size());
+      pieceSize.push_back(0);
+      piecePatch.push_back(pm.facePatch[f]);
+      std::vector<int> stack{f};
+      piece[f] = id;
+      while (!stack.empty()) {
+        const int x = stack.back();
+        stack.pop_back();
+        ++pieceSize[id];
+        for (int y : pm.oppositeFace[x])
+          if (y >= 0 && piece[y] < 0 && pm.facePatch[y] == pm.facePatch[x]) piece[y] = id, stack.push_back(y);
+      }
+    }
+    std::map<int, int> largest;  // patch -> its largest piece
+    for (int id = 0; id < static_cast<int>(pieceSize.size()); ++id) {
+      auto it = largest.find(piecePatch[id]);
+      if (it == largest.end() || pieceSize[id] > pieceSize[it->second]) largest[piecePatch[id]] = id;
+    }
+    std::vector<std::map<int, int>> shared(pieceSize.size());
+    for (int f = 0; f < nf; ++f)
+      for (int g : pm.oppositeFace[f])
+        if (g >= 0 && pm.facePatch[g] != pm.facePatch[f]) shared[piece[f]][pm.facePatch[g]] += 1;
+    bool changed = false;
+    std::vector<int> target(pieceSize.size(), -1);
+    for (int id = 0; id < static_cast<int>(pieceSize.size()); ++id) {
+      if (largest[piecePatch[id]] == id || shared[id].empty()) continue;
+      int into = shared[id].begin()->first;
+      for (const auto& [patch, edges] : shared[id])
+        if (edges > shared[id][into]) into = patch;
+      target[id] = into;
+    }
+    for (int f = 0; f < nf; ++f)
+      if (target[piece[f]] >= 0) pm.facePatch[f] = target[piece[f]], changed = true;
+    if (!changed) break;
+  }
+}
+
 }  // namespace
 
-PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction) {
+PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction, bool mirrorLabels) {
   PatchMesh pm;
   const SurfaceMesh& mesh = partition.split.mesh;
 
@@ -167,6 +253,7 @@ PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction) {
   for (int f = 0; f < nf; ++f) {
     pm.facePatch[f] = patchOfKey.at(static_cast<long>(partition.faceProxy[f]) * nt + partition.faceTransform[f]);
   }
+  if (mirrorLabels) mirrorFollowerLabels(pm, partition, patchOfKey);
   absorbSmallPatches(pm, minPatchFraction);
   {  // drop the absorbed patches and renumber, keeping key order
     std::vector<int> faces(pm.patches.size(), 0), index(pm.patches.size(), -1);

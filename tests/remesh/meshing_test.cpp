@@ -248,8 +248,8 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
 // mirror-symmetric inputs with their plane (moved rigidly) give an output whose symmetry error is
 // at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6.
 // Halves tessellated differently are only symmetric where a follower patch's chords correspond
-// point for point to its lead's (40 % and 64 % of the faces are mirror images): measured 8.6e-4 and 8.8e-4, so the
-// 1e-4 target is missed there and this only guards against regressions (2e-3).
+// point for point to its lead's (about 80 % of the faces are mirror images): about 5e-4 and 6e-4,
+// so the 1e-4 target is missed there and this only guards against regressions (2e-3).
 TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
   const int levels = underSanitizer() ? 4 : 5;
   for (std::uint64_t seed : {1u, 2u}) {
@@ -276,6 +276,36 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
         EXPECT_EQ(mirrored, 1.0);
       }
     }
+  }
+}
+
+// Halves tessellated differently: the negative side taking the positive side's patch layout
+// (MeshingOptions::mirrorLabels) lets more follower patches copy their lead's triangles, so more
+// of the output is an exact mirror image and the symmetry error drops (measured: 8.4e-4 -> 4.7e-4
+// and 8.6e-4 -> 6.0e-4 of the diagonal; mirrored faces 41 % -> 83 % and 64 % -> 80 %).
+TEST(RemeshSurface, MirroredLabelsMakeDifferentlyTessellatedHalvesMoreSymmetric) {
+  const int levels = underSanitizer() ? 4 : 5;
+  for (std::uint64_t seed : {1u, 2u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const MirrorSymmetricShape shape(seed);
+    const IndexedMesh input = jitteredHalfTessellated(shape, levels, 0.3, seed);
+    SymmetryPlane plane;
+    plane.plane = MirrorSymmetricShape::symmetryPlane();
+    const double diagonal = boundingBox(input.positions).diagonal();
+    double error[2], mirrored[2];
+    for (bool on : {false, true}) {
+      RemeshOptions options;
+      options.partition.proxies = 50;
+      options.partition.iterations = underSanitizer() ? 5 : 30;
+      options.meshing.mirrorLabels = on;
+      const RemeshResult r = remeshSurface(toSurfaceMesh(input), {plane}, options);
+      ASSERT_TRUE(r.meshing.valid);
+      expectValidOutput(input, r.mesh);
+      error[on] = symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3);
+      mirrored[on] = mirroredFaceFraction(r.mesh, plane.plane, 1e-6 * diagonal);
+    }
+    EXPECT_LT(error[1], error[0]);
+    EXPECT_GT(mirrored[1], mirrored[0]);
   }
 }
 

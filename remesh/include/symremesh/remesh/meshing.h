@@ -25,6 +25,10 @@ struct MeshingOptions {
                                // it and its points are their own mirror images; on, the dense
                                // anchors along the plane give slivers (bunny: 5,767 faces at 50
                                // proxies instead of 779)
+  bool mirrorLabels = true;    // the negative side of each plane takes the positive side's patch
+                               // layout where both proxies are symmetric and the faces fit
+                               // (patch_mesh.h). table meshes, 3 seeds each: symmetry error
+                               // 0.81 ... 0.99x, RMSD 0.95 ... 1.01x
   double minPatchFraction = 0.1;  // patches with fewer faces than this x the mean per patch (and
                                   // at least 4) merge into a neighbour before meshing; 0 = never
   double anchorMatchDistance = 0.01;  // max distance of a corresponding anchor (or chord point) from the reflected

@@ -53,9 +53,14 @@ struct PatchMesh {
 // Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex.
 constexpr double kMirrorVertexTolerance = 1e-7;
 
-// Flattens a partition. Patches with fewer than `minPatchFraction` x the mean faces per patch (at
-// least 4 faces) are merged into their neighbour (the one sharing most edges) first. Throws
-// ProcessingError when the labels do not match the mesh.
-PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction = 0.0);
+// Flattens a partition. With `mirrorLabels`, the supported faces on the negative side of each plane
+// first take the mirror patch of their mirror face's patch, where both proxies involved are
+// symmetric and the face's normal fits the new patch's plane about as well (squared normal
+// deviation at most 2x the current one, or 0.01), so mirror-paired patches meet their neighbours at
+// corresponding junctions; each patch then keeps its largest connected piece. Patches with fewer
+// than `minPatchFraction` x the mean faces per patch (at least 4 faces) are merged into their
+// neighbour (the one sharing most edges). Throws ProcessingError when the labels do not match the
+// mesh.
+PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction = 0.0, bool mirrorLabels = false);
 
 }  // namespace symremesh
