@@ -341,16 +341,18 @@ std::string machineDescription(int threads, const RunLoad& load) {
 std::string seconds(double s) { return s < 10.0 ? format("%.2f", s) : format("%.1f", s); }
 std::string sci(double v) { return format("%.2e", v); }
 
-std::string validity(const MethodFigures& m) {
-  if (!m.evaluation) return "—";
-  const MeshStats& st = m.evaluation->result;
+std::string validity(const std::optional<EvaluateResult>& evaluation, const std::string& remark) {
+  if (!evaluation) return "—";
+  const MeshStats& st = evaluation->result;
   std::string s = st.manifold ? (st.oriented ? "manifold, oriented" : "manifold, not oriented")
                               : "not manifold";
   if (st.selfIntersecting) s += *st.selfIntersecting ? ", self-intersecting" : ", no self-int.";
   s += ", " + std::to_string(st.components) + (st.components == 1 ? " piece" : " pieces");
-  if (!m.remark.empty()) s += "; " + m.remark;
+  if (!remark.empty()) s += "; " + remark;
   return s;
 }
+
+std::string validity(const MethodFigures& m) { return validity(m.evaluation, m.remark); }
 
 std::string timeCell(const MethodFigures& m, double value) {
   if (!m.failure.empty()) return "failed";
@@ -442,12 +444,9 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   s << "|---|---:|---:|---|---:|---:|---|---:|---:|---:|---|---:|---:|---|---:|\n";
   auto meshingCells = [](const MethodFigures& m) {
     if (!m.evaluation || !m.oursOnPartition) return std::string("— | — | — | — | — | — | —");
-    MethodFigures ours;
-    ours.evaluation = m.oursOnPartition;
-    ours.remark = m.oursOnPartitionRemark;
     return std::to_string(m.outputFaces) + " | " + sci(m.evaluation->rmsd) + " | " + validity(m) + " | " +
            std::to_string(m.oursOnPartitionFaces) + " | " + sci(m.oursOnPartition->rmsd) + " | " +
-           validity(ours) + " | " + seconds(m.oursOnPartitionSeconds);
+           validity(m.oursOnPartition, m.oursOnPartitionRemark) + " | " + seconds(m.oursOnPartitionSeconds);
   };
   for (const RowResult& r : rows) {
     if (!r.skipped.empty()) continue;

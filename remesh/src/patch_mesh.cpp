@@ -62,6 +62,14 @@ std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane&
   return mirror;
 }
 
+// The neighbouring patch sharing most edges (the lowest index among equals); `shared` is not empty.
+int mostShared(const std::map<int, int>& shared) {
+  auto best = shared.begin();
+  for (auto it = shared.begin(); it != shared.end(); ++it)
+    if (it->second > best->second) best = it;
+  return best->first;
+}
+
 // Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
 // neighbouring patch it shares most edges with, smallest first, until none is left. Such specks (a
 // mirror patch of one face, an island of a dozen) cannot be triangulated as a disk of their own,
@@ -89,14 +97,15 @@ void absorbSmallPatches(PatchMesh& pm, double fraction) {
       facesOf[smallest].clear();
       continue;
     }
-    int into = shared.begin()->first;
-    for (const auto& [patch, edges] : shared)
-      if (edges > shared[into]) into = patch;
+    const int into = mostShared(shared);
     for (int f : facesOf[smallest]) pm.facePatch[f] = into;
     facesOf[into].insert(facesOf[into].end(), facesOf[smallest].begin(), facesOf[smallest].end());
     facesOf[smallest].clear();
   }
 }
+
+constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviation <= 2 x the current
+constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
 
 // Relabels the supported faces on the negative side of each plane as the mirror image of the
 // positive side: a face takes the mirror patch of the patch its mirror face is in, where both that
@@ -107,9 +116,6 @@ void absorbSmallPatches(PatchMesh& pm, double fraction) {
 // patches (anchors) on one side need not have a counterpart on the other; copied labels make the
 // follower side's patch layout the lead side's. Then every patch keeps only its largest
 // edge-connected piece; the other pieces go to the neighbour they share most edges with.
-constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviation <= 2 x the current
-constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
-
 void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::map<long, int>& patchOfKey) {
   const int nf = pm.numFaces();
   const int nt = partition.numTransforms();
@@ -173,10 +179,7 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
     std::vector<int> target(pieceSize.size(), -1);
     for (int id = 0; id < static_cast<int>(pieceSize.size()); ++id) {
       if (largest[piecePatch[id]] == id || shared[id].empty()) continue;
-      int into = shared[id].begin()->first;
-      for (const auto& [patch, edges] : shared[id])
-        if (edges > shared[id][into]) into = patch;
-      target[id] = into;
+      target[id] = mostShared(shared[id]);
     }
     for (int f = 0; f < nf; ++f)
       if (target[piece[f]] >= 0) pm.facePatch[f] = target[piece[f]], changed = true;
