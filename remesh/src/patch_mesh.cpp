@@ -133,16 +133,19 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
     const Vec3 c = (pm.positions[t[0]] + pm.positions[t[1]] + pm.positions[t[2]]) / 3.0;
     if (partition.planes[k].signedDistance(c) >= 0.0) continue;
     const int g = partition.mirrorFace[k][f];
-    if (g < 0 || partition.faceSymmetry[g] != k || partition.faceTransform[g] != 0) continue;
+    if (g < 0 || partition.faceSymmetry[g] != k) continue;
+    const int across = partition.faceTransform[g];
+    if (across != 0 && across != k + 1) continue;
+    const int mirrored = across == 0 ? k + 1 : 0;  // the patch of the same proxy across the plane
     const int lead = partition.faceProxy[g];
     if (!paired(lead, k) || !paired(partition.faceProxy[f], k)) continue;
-    const int into = patchOf(lead, k + 1);
+    const int into = patchOf(lead, mirrored);
     // Not where the halves differ: the face must fit the new patch's plane about as well.
     const Vec3 n = (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]).normalized();
     const Proxy& now = partition.proxies[partition.faceProxy[f]];
     const Proxy& then = partition.proxies[lead];
     const double fitNow = (n - partition.transformVector(partition.faceTransform[f], now.normal)).squaredNorm();
-    const double fitThen = (n - partition.transformVector(k + 1, then.normal)).squaredNorm();
+    const double fitThen = (n - partition.transformVector(mirrored, then.normal)).squaredNorm();
     if (fitThen > std::max(kMirrorLabelFit * fitNow, kMirrorLabelMinDeviation)) continue;
     relabelled[f] = into;
   }

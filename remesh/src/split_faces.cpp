@@ -7,8 +7,10 @@
 
 #include "symremesh/core/errors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 
 namespace symremesh {
@@ -16,6 +18,8 @@ namespace symremesh {
 void SplitOptions::validate() const {
   if (!(planeTolerance >= 0.0 && planeTolerance < 0.1))
     throw UsageError("split plane tolerance must be in [0, 0.1) of the diagonal");
+  if (!(snapFraction >= 0.0 && snapFraction < 0.5))
+    throw UsageError("split snap fraction must be in [0, 0.5) of the shortest edge");
 }
 
 namespace {
@@ -117,6 +121,45 @@ class PlaneSplitter {
   std::unordered_map<std::uint64_t, int> cuts_;
 };
 
+// Vertices within snapFraction x their shortest edge of exactly one plane move onto it, unless
+// one of their faces would turn over, and are marked on it. A vertex moves less than its distance
+// to any other plane, so it stays on its side of those.
+void snapToPlanes(IndexedMesh& mesh, std::vector<int>& vertexOnPlane, const std::vector<Plane>& planes,
+                  double snapFraction) {
+  const std::size_t nv = mesh.positions.size();
+  const auto& p = mesh.positions;
+  std::vector<double> shortest(nv, std::numeric_limits<double>::infinity());
+  std::vector<std::vector<int>> faces(nv);
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const double length = (p[t[k]] - p[t[(k + 1) % 3]]).norm();
+      shortest[t[k]] = std::min(shortest[t[k]], length);
+      shortest[t[(k + 1) % 3]] = std::min(shortest[t[(k + 1) % 3]], length);
+      faces[t[k]].push_back(static_cast<int>(f));
+    }
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    int near = -1, count = 0;
+    for (std::size_t k = 0; k < planes.size(); ++k) {
+      if (std::abs(planes[k].signedDistance(p[v])) <= snapFraction * shortest[v]) near = static_cast<int>(k), ++count;
+    }
+    if (count != 1) continue;
+    const Vec3 moved = p[v] - planes[near].signedDistance(p[v]) * planes[near].normal();
+    bool keepsOrientation = true;
+    for (int f : faces[v]) {
+      const auto& t = mesh.triangles[f];
+      auto at = [&](int k) { return t[k] == static_cast<int>(v) ? moved : p[t[k]]; };
+      const Vec3 before = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
+      const Vec3 after = (at(1) - at(0)).cross(at(2) - at(0));
+      if (!(before.dot(after) > 0.0)) keepsOrientation = false;
+    }
+    if (!keepsOrientation) continue;
+    mesh.positions[v] = moved;
+    vertexOnPlane[v] = near;
+  }
+}
+
 }  // namespace
 
 SplitMesh splitFacesAtPlanes(const SurfaceMesh& mesh, const std::vector<Plane>& planes,
@@ -128,6 +171,7 @@ SplitMesh splitFacesAtPlanes(const SurfaceMesh& mesh, const std::vector<Plane>& 
   for (std::size_t f = 0; f < originalFace.size(); ++f) originalFace[f] = static_cast<int>(f);
   std::vector<int> vertexOnPlane(indexed.positions.size(), -1);
   const double tolerance = options.planeTolerance * boundingBox(indexed.positions).diagonal();
+  if (options.snapFraction > 0.0) snapToPlanes(indexed, vertexOnPlane, planes, options.snapFraction);
 
   // Phase 2: one plane after the other (a later plane may split faces an earlier one created).
   for (std::size_t k = 0; k < planes.size(); ++k) {

@@ -127,11 +127,23 @@ TEST(SplitFaces, TwoPlanesUnderARigidMotion) {
   const SurfaceMesh mesh = toSurfaceMesh(test::transformed(test::torus(24, 12), motion));
   const std::vector<Plane> planes{motion.apply(halfStepPlane(24)),
                                   motion.apply(Plane(Vec3(0.2, 0.1, 1.0), 0.05))};
-  const SplitMesh split = splitFacesAtPlanes(mesh, planes);
+  SplitOptions exact;
+  exact.snapFraction = 0.0;  // no vertex moves: the area is kept exactly
+  const SplitMesh split = splitFacesAtPlanes(mesh, planes, exact);
   EXPECT_TRUE(split.mesh.is_valid(false));
   EXPECT_TRUE(CGAL::is_closed(split.mesh));
   expectOneSided(split, planes, 1e-9 * 2.6 * 5);
   EXPECT_NEAR(test::meshArea(split.mesh), test::meshArea(mesh), 1e-9 * test::meshArea(mesh));
+  // With the snap, vertices near one plane move onto it; each face is still one-sided.
+  const SplitMesh snapped = splitFacesAtPlanes(mesh, planes);
+  EXPECT_TRUE(snapped.mesh.is_valid(false));
+  expectOneSided(snapped, planes, 1e-9 * 2.6 * 5);
+  for (auto v : snapped.mesh.vertices()) {
+    const int k = snapped.vertexOnPlane[v.idx()];
+    if (k >= 0) {
+      EXPECT_LT(std::abs(planes[k].signedDistance(toVec3(snapped.mesh.point(v)))), 1e-12);
+    }
+  }
   for (auto v : split.mesh.vertices()) {
     const int k = split.vertexOnPlane[v.idx()];
     if (k >= 0) {
@@ -140,9 +152,46 @@ TEST(SplitFaces, TwoPlanesUnderARigidMotion) {
   }
 }
 
+// A torus whose vertex ring next to the plane sits a hair (1e-3 of an edge) off it: the snap
+// moves those vertices onto the plane and marks them, so no sliver strip is left on one side; the
+// vertices farther off stay where they were.
+TEST(SplitFaces, SnapsVerticesAHairOffThePlaneOntoIt) {
+  const IndexedMesh torus = test::torus(48, 24);
+  const double step = 2.0 * kPi / 48;
+  const Plane plane(Vec3(std::cos(1e-3 * step), std::sin(1e-3 * step), 0.0), 0.0);  // x = 0, turned
+  const SurfaceMesh mesh = toSurfaceMesh(torus);
+  const SplitMesh split = splitFacesAtPlanes(mesh, {plane});
+  EXPECT_TRUE(split.mesh.is_valid(false));
+  EXPECT_TRUE(CGAL::is_closed(split.mesh));
+  expectOneSided(split, {plane}, 1e-12);
+  // The two vertex rings in the plane x = 0 (one per side of the torus), 24 vertices each.
+  int snapped = 0, moved = 0;
+  for (auto v : split.mesh.vertices()) {
+    if (v.idx() >= torus.positions.size()) continue;  // created by the split
+    const Vec3 before = torus.positions[v.idx()];
+    const Vec3 after = toVec3(split.mesh.point(v));
+    if (split.vertexOnPlane[v.idx()] == 0) {
+      ++snapped;
+      EXPECT_LT(std::abs(plane.signedDistance(after)), 1e-12);
+    }
+    if ((after - before).norm() > 0.0) ++moved;
+  }
+  EXPECT_EQ(snapped, 2 * 24);
+  EXPECT_EQ(moved, 2 * 24);
+  // No face was cut: every crossing face had its off-plane corners on one side once snapped.
+  EXPECT_EQ(split.mesh.number_of_faces(), mesh.number_of_faces());
+
+  SplitOptions exact;
+  exact.snapFraction = 0.0;
+  EXPECT_GT(splitFacesAtPlanes(mesh, {plane}, exact).mesh.number_of_faces(), mesh.number_of_faces());
+}
+
 TEST(SplitFaces, RejectsBadTolerance) {
   SplitOptions options;
   options.planeTolerance = -1.0;
+  EXPECT_THROW(options.validate(), UsageError);
+  options.planeTolerance = 1e-9;
+  options.snapFraction = 0.5;
   EXPECT_THROW(options.validate(), UsageError);
 }
 

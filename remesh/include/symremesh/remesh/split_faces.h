@@ -13,16 +13,24 @@ struct SplitOptions {
   // Vertices closer than this to a plane count as lying on it and are never split off
   // (fraction of the bounding-box diagonal).
   double planeTolerance = 1e-9;
+  // Vertices closer to a plane than this x their shortest edge move onto it (and are marked on
+  // it), unless that would turn one of their faces over; 0 = never. Without it a column of
+  // vertices a hair off the plane (a scanned midline) leaves a strip of slivers on one side that
+  // has no mirror image on the other, and every patch corner on it goes unpaired (face.obj, 50
+  // proxies: 33 of 194 anchors).
+  double snapFraction = 0.05;
 
   void validate() const;  // throws UsageError
 };
 
-// Splits, plane after plane, every triangle with vertices strictly on both sides of the plane:
+// First moves the vertices within snapFraction of one plane onto it (see SplitOptions). Then
+// splits, plane after plane, every triangle with vertices strictly on both sides of the plane:
 // a triangle with one vertex on the plane becomes two, any other crossed triangle three (the
 // quadrilateral side split along its shorter diagonal). New vertices are the edge/plane
 // intersections projected onto the plane; an edge shared by two faces gets one new vertex.
-// Faces that no plane crosses keep their vertices. The result keeps the map back to the input
-// faces (in the order of `mesh.faces()`) and marks the vertices created on each plane.
+// Faces that no plane crosses keep their vertices, moved only by the snap. The result keeps the
+// map back to the input faces (in the order of `mesh.faces()`) and marks the vertices created or
+// snapped onto each plane.
 SplitMesh splitFacesAtPlanes(const SurfaceMesh& mesh, const std::vector<Plane>& planes,
                              const SplitOptions& options = {});
 
