@@ -113,7 +113,9 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     if (round == 0) {
       report.notes.push_back("dual triangulation needed repair: " + check.summary());
     }
-    if (check.selfIntersections > 0 && round >= 2 && !inputChecked) {
+    // Checked at the first self-intersecting round: repairs made before it (points off the mirror
+    // image, teapot: 236 in two rounds) would break the symmetry for nothing.
+    if (check.selfIntersections > 0 && !inputChecked) {
       inputChecked = true;
       report.inputSelfIntersects = selfIntersects(partition.split.mesh);
     }
