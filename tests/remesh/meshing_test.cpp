@@ -279,6 +279,36 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
   }
 }
 
+// A mirror-for-mirror tessellation whose seam vertices sit a hair (1e-3 of an edge) off the plane,
+// as a scanned midline does: the split snaps them back onto it, so the output is still an exact
+// mirror image (without the snap a sliver strip on one side left corners unpaired).
+TEST(RemeshSurface, SeamAHairOffThePlaneStaysExactlySymmetric) {
+  const int levels = underSanitizer() ? 4 : 5;
+  const MirrorSymmetricShape shape(3);
+  IndexedMesh base = mirrorTessellated(shape, levels);
+  double edges = 0.0;
+  for (const auto& t : base.triangles) edges += (base.positions[t[0]] - base.positions[t[1]]).norm();
+  const double hair = 1e-3 * edges / static_cast<double>(base.triangles.size());
+  int seam = 0;
+  for (Vec3& p : base.positions)
+    if (std::abs(p.x()) < 1e-12) p.x() += hair, ++seam;
+  ASSERT_GT(seam, 10);
+  const RigidMotion motion = randomRigidMotion(5, 0.5, 1.7);
+  const IndexedMesh input = transformed(base, motion);
+  SymmetryPlane plane;
+  plane.plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
+  RemeshOptions options;
+  options.partition.proxies = 50;
+  options.partition.iterations = underSanitizer() ? 5 : 30;
+  const RemeshResult r = remeshSurface(toSurfaceMesh(input), {plane}, options);
+  ASSERT_TRUE(r.meshing.valid);
+  expectValidOutput(input, r.mesh);
+  const double diagonal = boundingBox(input.positions).diagonal();
+  EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3), 1e-4);
+  EXPECT_EQ(mirroredFaceFraction(r.mesh, plane.plane, 1e-6 * diagonal), 1.0);
+  EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+}
+
 // Halves tessellated differently: the negative side taking the positive side's patch layout
 // (MeshingOptions::mirrorLabels) lets more follower patches copy their lead's triangles, so more
 // of the output is an exact mirror image and the symmetry error drops (measured: 8.4e-4 -> 4.7e-4
