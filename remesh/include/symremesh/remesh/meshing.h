@@ -31,8 +31,12 @@ struct MeshingOptions {
                                // 0.81 ... 0.99x, RMSD 0.95 ... 1.01x
   double minPatchFraction = 0.1;  // patches with fewer faces than this x the mean per patch (and
                                   // at least 4) merge into a neighbour before meshing; 0 = never
-  double anchorMatchDistance = 0.01;  // max distance of a corresponding anchor (or chord point) from the reflected
-                                      // one, fraction of the bounding-box diagonal
+  double anchorMatchDistance = 0.03;  // max distance of a corresponding anchor (or chord point)
+                                      // from the reflected one, fraction of the bounding-box
+                                      // diagonal (the configurations must reflect too). At 0.01
+                                      // corners of exactly symmetric halves a few edges apart went
+                                      // unpaired (face.obj, 50 proxies, seed 0: 172 of 180 paired,
+                                      // symmetry error 6.3e-4; now 176, 4.1e-5)
   double maxDeviation = 0.05;  // a mesh vertex farther than this x the diagonal from the output
                                // marks a lost feature (an ear cut at its base): its patch gets a
                                // point there; 0 = not checked
