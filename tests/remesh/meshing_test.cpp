@@ -36,6 +36,31 @@ MeshingResult meshOf(const Partition& partition, const MeshingOptions& options =
   return extractMesh(partition, options);
 }
 
+// A planted input remeshed with its plane at 50 proxies (30 Lloyd iterations, 5 under the
+// sanitizers), checked valid; the result and its symmetry error (50,000 samples) and fraction of
+// faces that are mirror images to 1e-6 of the diagonal.
+struct PlantedRemesh {
+  RemeshResult result;
+  double symmetryError = 0.0;
+  double mirroredFaces = 0.0;
+};
+PlantedRemesh remeshPlanted(const IndexedMesh& input, const Plane& plane, const MeshingOptions& meshing = {}) {
+  SymmetryPlane symmetry;
+  symmetry.plane = plane;
+  RemeshOptions options;
+  options.partition.proxies = 50;
+  options.partition.iterations = underSanitizer() ? 5 : 30;
+  options.meshing = meshing;
+  PlantedRemesh out;
+  out.result = remeshSurface(toSurfaceMesh(input), {symmetry}, options);
+  EXPECT_TRUE(out.result.meshing.valid);
+  expectValidOutput(input, out.result.mesh);
+  const double diagonal = boundingBox(input.positions).diagonal();
+  out.symmetryError = symmetryError(toIndexedMesh(out.result.mesh), plane, 50000, 3);
+  out.mirroredFaces = mirroredFaceFraction(out.result.mesh, plane, 1e-6 * diagonal);
+  return out;
+}
+
 TEST(Meshing, SymmetricBlobIsValidAtEveryProxyCount) {
   const IndexedMesh blob = symmetricBlob(3);
   for (int proxies : {1, 2, 5, 12, 30, 80}) {
@@ -248,7 +273,7 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
 // mirror-symmetric inputs with their plane (moved rigidly) give an output whose symmetry error is
 // at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6.
 // Halves tessellated differently are only symmetric where a follower patch's chords correspond
-// point for point to its lead's (about 80 % of the faces are mirror images): about 5e-4 and 6e-4,
+// point for point to its lead's: 2.4e-4 and 4.1e-4 (168 ... 177 of 174 ... 179 anchors paired),
 // so the 1e-4 target is missed there and this only guards against regressions (2e-3).
 TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
   const int levels = underSanitizer() ? 4 : 5;
@@ -259,21 +284,11 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
       SCOPED_TRACE(testing::Message() << "seed " << seed << (jittered ? ", halves tessellated differently" : ""));
       const IndexedMesh input = transformed(
           jittered ? jitteredHalfTessellated(shape, levels, 0.3, seed) : mirrorTessellated(shape, levels), motion);
-      SymmetryPlane plane;
-      plane.plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
-      RemeshOptions options;
-      options.partition.proxies = 50;
-      options.partition.iterations = underSanitizer() ? 5 : 30;
-      const RemeshResult r = remeshSurface(toSurfaceMesh(input), {plane}, options);
-      ASSERT_TRUE(r.meshing.valid);
-      EXPECT_FALSE(r.meshing.fellBackToInput);
-      expectValidOutput(input, r.mesh);
-      const double diagonal = boundingBox(input.positions).diagonal();
-      const double error = symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3);
-      const double mirrored = mirroredFaceFraction(r.mesh, plane.plane, 1e-6 * diagonal);
-      EXPECT_LE(error, jittered ? 2e-3 : 1e-4);
+      const PlantedRemesh r = remeshPlanted(input, motion.apply(MirrorSymmetricShape::symmetryPlane()));
+      EXPECT_FALSE(r.result.meshing.fellBackToInput);
+      EXPECT_LE(r.symmetryError, jittered ? 2e-3 : 1e-4);
       if (!jittered) {
-        EXPECT_EQ(mirrored, 1.0);
+        EXPECT_EQ(r.mirroredFaces, 1.0);
       }
     }
   }
@@ -294,19 +309,10 @@ TEST(RemeshSurface, SeamAHairOffThePlaneStaysExactlySymmetric) {
     if (std::abs(p.x()) < 1e-12) p.x() += hair, ++seam;
   ASSERT_GT(seam, 10);
   const RigidMotion motion = randomRigidMotion(5, 0.5, 1.7);
-  const IndexedMesh input = transformed(base, motion);
-  SymmetryPlane plane;
-  plane.plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
-  RemeshOptions options;
-  options.partition.proxies = 50;
-  options.partition.iterations = underSanitizer() ? 5 : 30;
-  const RemeshResult r = remeshSurface(toSurfaceMesh(input), {plane}, options);
-  ASSERT_TRUE(r.meshing.valid);
-  expectValidOutput(input, r.mesh);
-  const double diagonal = boundingBox(input.positions).diagonal();
-  EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3), 1e-4);
-  EXPECT_EQ(mirroredFaceFraction(r.mesh, plane.plane, 1e-6 * diagonal), 1.0);
-  EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+  const PlantedRemesh r = remeshPlanted(transformed(base, motion), motion.apply(MirrorSymmetricShape::symmetryPlane()));
+  EXPECT_LE(r.symmetryError, 1e-4);
+  EXPECT_EQ(r.mirroredFaces, 1.0);
+  EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);
 }
 
 // Halves tessellated differently: the negative side taking the positive side's patch layout
@@ -319,20 +325,13 @@ TEST(RemeshSurface, MirroredLabelsMakeDifferentlyTessellatedHalvesMoreSymmetric)
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     const MirrorSymmetricShape shape(seed);
     const IndexedMesh input = jitteredHalfTessellated(shape, levels, 0.3, seed);
-    SymmetryPlane plane;
-    plane.plane = MirrorSymmetricShape::symmetryPlane();
-    const double diagonal = boundingBox(input.positions).diagonal();
     double error[2], mirrored[2];
     for (bool on : {false, true}) {
-      RemeshOptions options;
-      options.partition.proxies = 50;
-      options.partition.iterations = underSanitizer() ? 5 : 30;
-      options.meshing.mirrorLabels = on;
-      const RemeshResult r = remeshSurface(toSurfaceMesh(input), {plane}, options);
-      ASSERT_TRUE(r.meshing.valid);
-      expectValidOutput(input, r.mesh);
-      error[on] = symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3);
-      mirrored[on] = mirroredFaceFraction(r.mesh, plane.plane, 1e-6 * diagonal);
+      MeshingOptions meshing;
+      meshing.mirrorLabels = on;
+      const PlantedRemesh r = remeshPlanted(input, MirrorSymmetricShape::symmetryPlane(), meshing);
+      error[on] = r.symmetryError;
+      mirrored[on] = r.mirroredFaces;
     }
     EXPECT_LT(error[1], error[0]);
     EXPECT_GT(mirrored[1], mirrored[0]);
