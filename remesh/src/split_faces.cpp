@@ -129,22 +129,31 @@ void snapToPlanes(IndexedMesh& mesh, std::vector<int>& vertexOnPlane, const std:
   const std::size_t nv = mesh.positions.size();
   const auto& p = mesh.positions;
   std::vector<double> shortest(nv, std::numeric_limits<double>::infinity());
-  std::vector<std::vector<int>> faces(nv);
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto& t = mesh.triangles[f];
+  for (const auto& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) {
       const double length = (p[t[k]] - p[t[(k + 1) % 3]]).norm();
       shortest[t[k]] = std::min(shortest[t[k]], length);
       shortest[t[(k + 1) % 3]] = std::min(shortest[t[(k + 1) % 3]], length);
-      faces[t[k]].push_back(static_cast<int>(f));
     }
-  }
+  // Phase 1: the candidates, each with its one near plane; Phase 2: their faces.
+  std::vector<int> nearPlane(nv, -1);
+  bool any = false;
   for (std::size_t v = 0; v < nv; ++v) {
-    int near = -1, count = 0;
-    for (std::size_t k = 0; k < planes.size(); ++k) {
-      if (std::abs(planes[k].signedDistance(p[v])) <= snapFraction * shortest[v]) near = static_cast<int>(k), ++count;
-    }
-    if (count != 1) continue;
+    int count = 0;
+    for (std::size_t k = 0; k < planes.size(); ++k)
+      if (std::abs(planes[k].signedDistance(p[v])) <= snapFraction * shortest[v]) nearPlane[v] = static_cast<int>(k), ++count;
+    if (count != 1) nearPlane[v] = -1;
+    any |= nearPlane[v] >= 0;
+  }
+  if (!any) return;
+  std::vector<std::vector<int>> faces(nv);
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int v : mesh.triangles[f])
+      if (nearPlane[v] >= 0) faces[v].push_back(static_cast<int>(f));
+  // Phase 3: move, unless a face would turn over (checked against the positions moved so far).
+  for (std::size_t v = 0; v < nv; ++v) {
+    const int near = nearPlane[v];
+    if (near < 0) continue;
     const Vec3 moved = p[v] - planes[near].signedDistance(p[v]) * planes[near].normal();
     bool keepsOrientation = true;
     for (int f : faces[v]) {

@@ -17,7 +17,7 @@ struct SplitOptions {
   // it), unless that would turn one of their faces over; 0 = never. Without it a column of
   // vertices a hair off the plane (a scanned midline) leaves a strip of slivers on one side that
   // has no mirror image on the other, and every patch corner on it goes unpaired (face.obj, 50
-  // proxies: 33 of 194 anchors).
+  // proxies: 39 of 194 anchors unpaired, 2 of 173 with it).
   double snapFraction = 0.05;
 
   void validate() const;  // throws UsageError
