@@ -104,54 +104,10 @@ void absorbSmallPatches(PatchMesh& pm, double fraction) {
   }
 }
 
-constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviation <= 2 x the current
-constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
-
-// Relabels the supported faces on the negative side of each plane as the mirror image of the
-// positive side: a face takes the mirror patch of the patch its mirror face is in, where both that
-// patch's proxy and the face's current proxy hold a patch on each side and the face fits the new
-// plane about as well (the fit guard: without it Max Planck, whose halves differ by 4.8e-3 of the
-// diagonal, lost 17 % of RMSD at 600 proxies). Two floods over halves
-// tessellated differently leave boundaries that mirror only approximately, so junctions of three
-// patches (anchors) on one side need not have a counterpart on the other; copied labels make the
-// follower side's patch layout the lead side's. Then every patch keeps only its largest
-// edge-connected piece; the other pieces go to the neighbour they share most edges with.
-void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::map<long, int>& patchOfKey) {
+// Each patch keeps its largest edge-connected piece; the other pieces go to the neighbour they
+// share most edges with (a few rounds, as a handed-over piece can join another stray piece).
+void keepLargestPieces(PatchMesh& pm) {
   const int nf = pm.numFaces();
-  const int nt = partition.numTransforms();
-  if (partition.planes.empty() || partition.mirrorFace.size() != partition.planes.size()) return;
-  auto patchOf = [&](int proxy, int t) {
-    auto it = patchOfKey.find(static_cast<long>(proxy) * nt + t);
-    return it == patchOfKey.end() ? -1 : it->second;
-  };
-  auto paired = [&](int proxy, int k) { return patchOf(proxy, 0) >= 0 && patchOf(proxy, k + 1) >= 0; };
-  std::vector<int> relabelled = pm.facePatch;
-  for (int f = 0; f < nf; ++f) {
-    const int k = partition.faceSymmetry[f];
-    if (k < 0) continue;
-    const auto& t = pm.triangles[f];
-    const Vec3 c = (pm.positions[t[0]] + pm.positions[t[1]] + pm.positions[t[2]]) / 3.0;
-    if (partition.planes[k].signedDistance(c) >= 0.0) continue;
-    const int g = partition.mirrorFace[k][f];
-    if (g < 0 || partition.faceSymmetry[g] != k) continue;
-    const int across = partition.faceTransform[g];
-    if (across != 0 && across != k + 1) continue;
-    const int mirrored = across == 0 ? k + 1 : 0;  // the patch of the same proxy across the plane
-    const int lead = partition.faceProxy[g];
-    if (!paired(lead, k) || !paired(partition.faceProxy[f], k)) continue;
-    const int into = patchOf(lead, mirrored);
-    // Not where the halves differ: the face must fit the new patch's plane about as well.
-    const Vec3 n = (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]).normalized();
-    const Proxy& now = partition.proxies[partition.faceProxy[f]];
-    const Proxy& then = partition.proxies[lead];
-    const double fitNow = (n - partition.transformVector(partition.faceTransform[f], now.normal)).squaredNorm();
-    const double fitThen = (n - partition.transformVector(mirrored, then.normal)).squaredNorm();
-    if (fitThen > std::max(kMirrorLabelFit * fitNow, kMirrorLabelMinDeviation)) continue;
-    relabelled[f] = into;
-  }
-  pm.facePatch = std::move(relabelled);
-
-  // Pieces: keep each patch's largest, hand the others to their most-shared neighbour.
   for (int round = 0; round < 8; ++round) {
     std::vector<int> piece(nf, -1), pieceSize, piecePatch;
     for (int f = 0; f < nf; ++f) {
@@ -188,6 +144,55 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
       if (target[piece[f]] >= 0) pm.facePatch[f] = target[piece[f]], changed = true;
     if (!changed) break;
   }
+}
+
+constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviation <= 2 x the current
+constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
+
+// Relabels the supported faces on the negative side of each plane as the mirror image of the
+// positive side: a face takes the mirror patch of the patch its mirror face is in, where both that
+// patch's proxy and the face's current proxy hold a patch on each side and the face fits the new
+// plane about as well (the fit guard: without it Max Planck, whose halves differ by 4.8e-3 of the
+// diagonal, lost 17 % of RMSD at 600 proxies). Two floods over halves
+// tessellated differently leave boundaries that mirror only approximately, so junctions of three
+// patches (anchors) on one side need not have a counterpart on the other; copied labels make the
+// follower side's patch layout the lead side's. Then every patch keeps only its largest piece
+// (keepLargestPieces).
+void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::map<long, int>& patchOfKey) {
+  const int nf = pm.numFaces();
+  const int nt = partition.numTransforms();
+  if (partition.planes.empty() || partition.mirrorFace.size() != partition.planes.size()) return;
+  auto patchOf = [&](int proxy, int t) {
+    auto it = patchOfKey.find(static_cast<long>(proxy) * nt + t);
+    return it == patchOfKey.end() ? -1 : it->second;
+  };
+  auto paired = [&](int proxy, int k) { return patchOf(proxy, 0) >= 0 && patchOf(proxy, k + 1) >= 0; };
+  std::vector<int> relabelled = pm.facePatch;
+  for (int f = 0; f < nf; ++f) {
+    const int k = partition.faceSymmetry[f];
+    if (k < 0) continue;
+    const auto& t = pm.triangles[f];
+    const Vec3 c = (pm.positions[t[0]] + pm.positions[t[1]] + pm.positions[t[2]]) / 3.0;
+    if (partition.planes[k].signedDistance(c) >= 0.0) continue;
+    const int g = partition.mirrorFace[k][f];
+    if (g < 0 || partition.faceSymmetry[g] != k) continue;
+    const int across = partition.faceTransform[g];
+    if (across != 0 && across != k + 1) continue;
+    const int mirrored = across == 0 ? k + 1 : 0;  // the patch of the same proxy across the plane
+    const int lead = partition.faceProxy[g];
+    if (!paired(lead, k) || !paired(partition.faceProxy[f], k)) continue;
+    const int into = patchOf(lead, mirrored);
+    // Not where the halves differ: the face must fit the new patch's plane about as well.
+    const Vec3 n = (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]).normalized();
+    const Proxy& now = partition.proxies[partition.faceProxy[f]];
+    const Proxy& then = partition.proxies[lead];
+    const double fitNow = (n - partition.transformVector(partition.faceTransform[f], now.normal)).squaredNorm();
+    const double fitThen = (n - partition.transformVector(mirrored, then.normal)).squaredNorm();
+    if (fitThen > std::max(kMirrorLabelFit * fitNow, kMirrorLabelMinDeviation)) continue;
+    relabelled[f] = into;
+  }
+  pm.facePatch = std::move(relabelled);
+  keepLargestPieces(pm);
 }
 
 }  // namespace
