@@ -15,6 +15,7 @@ set(SYMREMESH_MESHING_SOURCES
   src/triangulate.cpp
   src/edge_flips.cpp
   src/mesh_validity.cpp
+  src/vertex_fit.cpp
   src/meshing.cpp
   src/remesh.cpp
 )

@@ -74,6 +74,9 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--max-deviation", m.maxDeviation,
                   "a mesh vertex farther than this x the bbox diagonal from the output gets a point (0 = unchecked)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--fit-iterations", m.fit.iterations,
+                  "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
+      ->check(CLI::Range(0, 100))->capture_default_str();
   cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
 }
 

@@ -245,6 +245,11 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                          {"repairs_added_points", m.repairsAddedPoints},
                          {"repairs_retriangulated", m.repairsRetriangulated},
                          {"repair_rounds", m.repairRounds},
+                         {"fit", {{"steps", m.fit.steps},
+                                  {"mirror_groups", m.fit.mirrorGroups},
+                                  {"halved_moves", m.fit.halvedMoves},
+                                  {"objective_before", m.fit.objectiveBefore},
+                                  {"objective_after", m.fit.objectiveAfter}}},
                          {"fell_back_to_input", m.fellBackToInput},
                          {"valid", m.valid},
                          {"notes", m.notes}};

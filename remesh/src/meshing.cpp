@@ -10,6 +10,7 @@
 #include "symremesh/remesh/mesh_validity.h"
 #include "symremesh/remesh/patch_mesh.h"
 #include "symremesh/remesh/triangulate.h"
+#include "symremesh/remesh/vertex_fit.h"
 
 #include <chrono>
 #include <optional>
@@ -46,6 +47,7 @@ void MeshingOptions::validate() const {
     throw UsageError("meshing: minPatchFraction must be in [0, 1)");
   if (maxRepairRounds < 0) throw UsageError("meshing: maxRepairRounds must be >= 0");
   if (!(maxDeviation >= 0.0)) throw UsageError("meshing: maxDeviation must be >= 0");
+  fit.validate();
 }
 
 MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
@@ -145,7 +147,28 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   report.fullFallbacks = repair.fullFallbacks;
   clock.lap("meshing: triangulate and repair");
 
-  // Phase 4: the output mesh.
+  // Phase 4: the vertex fit, each step vetted by the same checks (lost features aside).
+  if (report.valid && !report.fellBackToInput && options.fit.iterations > 0) {
+    std::vector<Vec3> positions(points.size());
+    for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
+    const IndexedMesh surface{mesh.positions, mesh.triangles};
+    MeshPoints trial = points;
+    const BrokenVertices broken = [&](const std::vector<Vec3>& candidate) {
+      for (int p = 0; p < trial.size(); ++p) trial.points[p].position = candidate[p];
+      const ValidityCheck c = checkDualMesh(mesh, chords, trial, dual, checkIntersections, 0.0);
+      std::vector<int> bad = c.badPoints;
+      bad.insert(bad.end(), c.intersectingPoints.begin(), c.intersectingPoints.end());
+      if (!c.valid() && bad.empty()) {  // broken with no point to blame: take every move back
+        for (const auto& t : dual.faces) bad.insert(bad.end(), t.begin(), t.end());
+      }
+      return bad;
+    };
+    report.fit = fitVertexPositions(surface, mesh.planes, dual.faces, positions, options.fit, broken);
+    for (int p = 0; p < points.size(); ++p) points.points[p].position = positions[p];
+    clock.lap("meshing: vertex fit");
+  }
+
+  // Phase 5: the output mesh.
   if (report.fellBackToInput) {
     result.mesh = partition.split.mesh;
   } else {

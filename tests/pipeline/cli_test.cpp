@@ -78,6 +78,7 @@ TEST_F(Cli, HelpVersionAndUsageErrors) {
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --alpha 2").code, 2);
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --chord-error 0").code, 2);
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --max-deviation -1").code, 2);
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --fit-iterations -1").code, 2);
   EXPECT_EQ(run("detect " + path("m.obj") + " -o " + path("p.json") + " --grid 4").code, 2);
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.ply") + " --plane 1,0,0").code, 2);
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.stl")).code, 2);
@@ -162,6 +163,19 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
     return r["meshing"]["secondary_points"].get<int>();
   };
   EXPECT_GT(secondaryPoints("0.002"), secondaryPoints("0.2"));
+  // --fit-iterations reaches the meshing and the report: the fit lowers the RMSD, 0 turns it off.
+  auto fitted = [&](const std::string& steps) {
+    const std::string report = path("fit-" + steps + ".json");
+    const Outcome c = run("--quiet run " + path("mask.ply") + " -o " + path("fit-" + steps + ".obj") +
+                          " --proxies 20 --iterations 10 --fit-iterations " + steps + " --report " + report);
+    EXPECT_EQ(c.code, 0) << c.err;
+    return nlohmann::json::parse(slurp(report));
+  };
+  const auto off = fitted("0"), on = fitted("3");
+  EXPECT_EQ(off["meshing"]["fit"]["steps"].get<int>(), 0);
+  EXPECT_GT(on["meshing"]["fit"]["steps"].get<int>(), 0);
+  EXPECT_LT(on["meshing"]["fit"]["objective_after"].get<double>(), on["meshing"]["fit"]["objective_before"].get<double>());
+  EXPECT_LT(on["evaluate"]["rmsd"].get<double>(), off["evaluate"]["rmsd"].get<double>());
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an

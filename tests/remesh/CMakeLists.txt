@@ -19,4 +19,5 @@ symremesh_add_test(remesh_meshing_tests
     anchors_test.cpp
     triangulate_test.cpp
     meshing_test.cpp
+    vertex_fit_test.cpp
   LIBS symremesh_remesh symremesh_pipeline)

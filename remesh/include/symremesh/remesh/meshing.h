@@ -5,6 +5,7 @@
 
 #include "symremesh/core/progress.h"
 #include "symremesh/remesh/partition.h"
+#include "symremesh/remesh/vertex_fit.h"
 
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ struct MeshingOptions {
                                // point there; 0 = not checked
   int maxRepairRounds = 60;    // validity repair rounds before falling back to the input mesh
   bool checkSelfIntersections = true;  // CGAL PMP self-intersection test of the output
+  VertexFitOptions fit;        // least-squares fit of the valid output's vertices to the input,
+                               // mirror images kept exact (vertex_fit.h); fit.iterations = 0: the
+                               // positions VSA gives (on the proxy planes)
 
   void validate() const;       // throws UsageError
 };
@@ -56,6 +60,7 @@ struct MeshingReport {
   int repairsRetriangulated = 0;   // proxies re-triangulated by the validity repair
   int repairRounds = 0;            // rounds of check + repair until the output was valid
   int fullFallbacks = 0;           // patches that fell back to all their vertices
+  VertexFitReport fit;             // the vertex fit's steps, groups and objective before/after
   bool inputSelfIntersects = false;  // found when output self-intersections persisted; then
                                      // they are not repaired (the output cannot do better)
   bool fellBackToInput = false;    // the repair did not converge: the output is the (split) input

@@ -1,0 +1,57 @@
+// Least-squares fit of the output's vertex positions to the input surface, symmetry kept exact.
+// Not in the paper: VSA places every anchor on its proxy planes, which for a curved patch lie off
+// the surface (outside it at the patch rims). The fit moves the vertices of the output mesh to
+// lower the two-sided squared distance to the input (the RMSD's two halves: input vertices to the
+// output, by their vertex areas; quadrature points of the output triangles to the input, by the
+// triangle areas), by damped Gauss-Newton steps with point-to-plane residuals. Vertices that are
+// each other's exact mirror image in a plane (or their own: on the plane) move as one: a group of
+// them shares one displacement mapped by the reflections, restricted to the subspace every
+// reflection cycle of the group leaves fixed. A step that would break the output (the caller's
+// check, or a face turning by more than 60 degrees) is halved for the groups of the offending
+// vertices, down to no move at all.
+#pragma once
+
+#include "symremesh/core/plane.h"
+#include "symremesh/core/types.h"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace symremesh {
+
+struct VertexFitOptions {
+  int iterations = 3;        // Gauss-Newton steps; 0 = no fit
+  double damping = 0.01;     // weight of the pull back to the starting positions, relative to the
+                             // mean diagonal of the data term per vertex (keeps the tangential
+                             // drift that point-to-plane residuals leave free in check). Table 1
+                             // meshes, 3 steps, RMSD: 0.05 -> 0.01 lowers it 1 ... 6 % (Max
+                             // Planck 6.48e-4 -> 6.06e-4); 0.003 is mixed (bunny +2 %)
+  double mirrorTolerance = 1e-9;  // vertices within this x the diagonal of another's reflection
+                                  // (or their own) are kept mirrored
+  int maxHalvings = 6;       // per step and group: halvings of a move that breaks the output
+                             // before the group stays where it is
+
+  void validate() const;     // throws UsageError
+};
+
+struct VertexFitReport {
+  int steps = 0;                // Gauss-Newton steps taken
+  int mirrorGroups = 0;         // groups of two or more mirrored vertices (or one on a plane)
+  int halvedMoves = 0;          // group moves halved because they broke the output
+  double objectiveBefore = 0.0; // RMS two-sided point-to-surface distance, x diagonal
+  double objectiveAfter = 0.0;
+};
+
+// Returns the vertices (indices into `positions`) of the faces a candidate position set breaks.
+using BrokenVertices = std::function<std::vector<int>(const std::vector<Vec3>& positions)>;
+
+// Moves `positions` (the vertices of the triangles `faces`) towards `surface`, keeping the mirror
+// groups of `planes` exact; `broken` vets every step (may be empty: only the turn check then).
+// A fit that does not lower the objective leaves `positions` unchanged.
+VertexFitReport fitVertexPositions(const IndexedMesh& surface, const std::vector<Plane>& planes,
+                                   const std::vector<std::array<int, 3>>& faces,
+                                   std::vector<Vec3>& positions, const VertexFitOptions& options,
+                                   const BrokenVertices& broken = {});
+
+}  // namespace symremesh
