@@ -119,7 +119,10 @@ MirrorGroups findMirrorGroups(const std::vector<Vec3>& positions, const std::vec
   // Hash grid of cell `tolerance` x 4 over the positions.
   const double cell = 4.0 * tolerance;
   auto key = [&](const Vec3& p) {
-    const auto q = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)) & 0x1fffff; };
+    const auto q = [&](double x) {
+      const double c = std::clamp(std::floor(x / cell), -1e18, 1e18);  // far cells may share a key
+      return static_cast<std::int64_t>(c) & 0x1fffff;
+    };
     return (q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z());
   };
   std::unordered_multimap<std::int64_t, int> grid;
@@ -371,7 +374,8 @@ VertexFitReport fitVertexPositions(const IndexedMesh& surface, const std::vector
   const double diagonal = boundingBox(surface.positions).diagonal();
   if (!(diagonal > 0.0)) return report;
 
-  const MirrorGroups groups = findMirrorGroups(positions, planes, options.mirrorTolerance * diagonal);
+  const MirrorGroups groups = findMirrorGroups(positions, options.mirrorTolerance > 0.0 ? planes : std::vector<Plane>{},
+                                               options.mirrorTolerance * diagonal);
   report.mirrorGroups = groups.groups;
   // Columns of the reduced unknowns: per root, its free coordinates.
   std::vector<int> column(n, -1);

@@ -28,7 +28,7 @@ struct VertexFitOptions {
                              // meshes, 3 steps, RMSD: 0.05 -> 0.01 lowers it 1 ... 6 % (Max
                              // Planck 6.48e-4 -> 6.06e-4); 0.003 is mixed (bunny +2 %)
   double mirrorTolerance = 1e-9;  // vertices within this x the diagonal of another's reflection
-                                  // (or their own) are kept mirrored
+                                  // (or their own) are kept mirrored; 0 = none is
   int maxHalvings = 6;       // per step and group: halvings of a move that breaks the output
                              // before the group stays where it is
 
