@@ -5,10 +5,8 @@
 #include "symremesh/core/errors.h"
 #include "symremesh/core/parallel.h"
 #include "symremesh/core/surface_mesh.h"
+#include "symremesh/core/triangle_tree.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
@@ -21,35 +19,18 @@
 namespace symremesh {
 namespace {
 
-using Triangle = Kernel::Triangle_3;
-using TriangleIterator = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-
 // Closest-point distances to a triangle mesh.
 class DistanceField {
  public:
-  explicit DistanceField(const IndexedMesh& mesh) {
-    triangles_.reserve(mesh.numFaces());
-    for (const auto& t : mesh.triangles) {
-      triangles_.emplace_back(toPoint3(mesh.positions[t[0]]), toPoint3(mesh.positions[t[1]]),
-                              toPoint3(mesh.positions[t[2]]));
-    }
-    tree_.insert(triangles_.cbegin(), triangles_.cend());
-    tree_.build();
-    tree_.accelerate_distance_queries();
-  }
+  explicit DistanceField(const IndexedMesh& mesh) : tree_(mesh) {}
   std::vector<double> distances(const std::vector<Vec3>& points) const {
     std::vector<double> d(points.size());
-    parallelFor(points.size(), [&](std::size_t i) {
-      d[i] = std::sqrt(tree_.squared_distance(toPoint3(points[i])));
-    }, 256);
+    parallelFor(points.size(), [&](std::size_t i) { d[i] = std::sqrt(tree_.squaredDistance(points[i])); }, 256);
     return d;
   }
 
  private:
-  std::vector<Triangle> triangles_;
-  Tree tree_;
+  TriangleTree tree_;
 };
 
 std::vector<Vec3> sampleSurface(const IndexedMesh& mesh, int count, std::uint64_t seed) {

@@ -5,11 +5,8 @@
 
 #include "symremesh/core/errors.h"
 #include "symremesh/core/parallel.h"
-#include "symremesh/core/surface_mesh.h"
+#include "symremesh/core/triangle_tree.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -22,10 +19,6 @@
 namespace symremesh {
 namespace {
 
-using Triangle = Kernel::Triangle_3;
-using TriangleIterator = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 
@@ -63,26 +56,6 @@ Vec3 closestBarycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3&
   const double v = vb * denom, w = vc * denom;
   return {1.0 - v - w, v, w};
 }
-
-class TriangleTree {
- public:
-  TriangleTree(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& faces) {
-    triangles_.reserve(faces.size());
-    for (const auto& t : faces) {
-      triangles_.emplace_back(toPoint3(positions[t[0]]), toPoint3(positions[t[1]]), toPoint3(positions[t[2]]));
-    }
-    tree_.insert(triangles_.cbegin(), triangles_.cend());
-    tree_.build();
-    tree_.accelerate_distance_queries();
-  }
-  int closestFace(const Vec3& p) const {
-    return static_cast<int>(tree_.closest_point_and_primitive(toPoint3(p)).second - triangles_.cbegin());
-  }
-
- private:
-  std::vector<Triangle> triangles_;
-  Tree tree_;
-};
 
 // Mirror groups: δ_v = L_v δ_root, and the root's displacement lies in the span of `basis`.
 struct MirrorGroups {
@@ -291,7 +264,7 @@ double residuals(const Target& target, const std::vector<Vec3>& x, const std::ve
   std::vector<Residual> forward(input.points.size());
   parallelFor(input.points.size(), [&](std::size_t i) {
     const Vec3& p = input.points[i];
-    const int f = outputTree.closestFace(p);
+    const int f = outputTree.closestTriangle(p);
     const auto& t = faces[f];
     const Vec3 b = closestBarycentric(p, x[t[0]], x[t[1]], x[t[2]]);
     const Vec3 s = b[0] * x[t[0]] + b[1] * x[t[1]] + b[2] * x[t[2]];
@@ -308,7 +281,7 @@ double residuals(const Target& target, const std::vector<Vec3>& x, const std::ve
     Residual& r = backward[i];
     const auto& t = faces[r.face];
     const Vec3 s = r.bary[0] * x[t[0]] + r.bary[1] * x[t[1]] + r.bary[2] * x[t[2]];
-    const int g = target.tree.closestFace(s);
+    const int g = target.tree.closestTriangle(s);
     const auto& u = surface.triangles[g];
     const Vec3 b = closestBarycentric(s, surface.positions[u[0]], surface.positions[u[1]], surface.positions[u[2]]);
     const Vec3 q = b[0] * surface.positions[u[0]] + b[1] * surface.positions[u[1]] + b[2] * surface.positions[u[2]];
