@@ -13,6 +13,8 @@
 #include "symremesh/remesh/vertex_fit.h"
 
 #include <chrono>
+#include <future>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -56,6 +58,15 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   MeshingResult result;
   MeshingReport& report = result.report;
   StageClock clock(report.timings);
+
+  // The fit's target (tree, normals, samples of the input) is built on a thread of its own
+  // meanwhile: on a large input it costs as much as a fit step.
+  std::future<std::unique_ptr<VertexFitTarget>> fitTarget;
+  if (options.fit.iterations > 0) {
+    fitTarget = std::async(std::launch::async, [&partition] {
+      return std::make_unique<VertexFitTarget>(toIndexedMesh(partition.split.mesh));
+    });
+  }
 
   // Phase 1: the flattened partition.
   reportProgress(progress, "meshing", 0.0);
@@ -151,7 +162,7 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   if (report.valid && !report.fellBackToInput && options.fit.iterations > 0) {
     std::vector<Vec3> positions(points.size());
     for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
-    const IndexedMesh surface{mesh.positions, mesh.triangles};
+    const std::unique_ptr<VertexFitTarget> surface = fitTarget.get();
     MeshPoints trial = points;
     const BrokenVertices broken = [&](const std::vector<Vec3>& candidate) {
       for (int p = 0; p < trial.size(); ++p) trial.points[p].position = candidate[p];
@@ -163,7 +174,7 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
       }
       return bad;
     };
-    report.fit = fitVertexPositions(surface, mesh.planes, dual.faces, positions, options.fit, broken);
+    report.fit = fitVertexPositions(*surface, mesh.planes, dual.faces, positions, options.fit, broken);
     for (int p = 0; p < points.size(); ++p) points.points[p].position = positions[p];
     clock.lap("meshing: vertex fit");
   }

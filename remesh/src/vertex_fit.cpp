@@ -22,7 +22,7 @@ namespace {
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 
-constexpr std::size_t kMaxSamplesPerSide = 20000;  // residuals per side and step at most
+constexpr std::size_t kMaxSamplesPerSide = 10000;  // residuals per side and step at most
 constexpr double kMaxTurnCos = 0.5;                // a face may turn by at most 60 degrees
 
 // Closest point of a triangle to p, as barycentric weights (Ericson, Real-Time Collision
@@ -336,12 +336,32 @@ void VertexFitOptions::validate() const {
   if (maxHalvings < 0) throw UsageError("vertex fit: maxHalvings must be >= 0");
 }
 
+struct VertexFitTarget::Data {
+  IndexedMesh mesh;
+  Target target;  // refers to mesh
+  explicit Data(IndexedMesh surface) : mesh(std::move(surface)), target(mesh) {}
+};
+
+VertexFitTarget::VertexFitTarget(IndexedMesh surface) : data_(std::make_unique<Data>(std::move(surface))) {}
+VertexFitTarget::~VertexFitTarget() = default;
+
 VertexFitReport fitVertexPositions(const IndexedMesh& surface, const std::vector<Plane>& planes,
                                    const std::vector<std::array<int, 3>>& faces,
                                    std::vector<Vec3>& positions, const VertexFitOptions& options,
                                    const BrokenVertices& broken) {
   options.validate();
+  if (options.iterations == 0) return {};
+  return fitVertexPositions(VertexFitTarget(surface), planes, faces, positions, options, broken);
+}
+
+VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::vector<Plane>& planes,
+                                   const std::vector<std::array<int, 3>>& faces,
+                                   std::vector<Vec3>& positions, const VertexFitOptions& options,
+                                   const BrokenVertices& broken) {
+  options.validate();
   VertexFitReport report;
+  const IndexedMesh& surface = prepared.data().mesh;
+  const Target& target = prepared.data().target;
   if (options.iterations == 0 || faces.empty() || surface.numFaces() == 0) return report;
   const int n = static_cast<int>(positions.size());
   const double diagonal = boundingBox(surface.positions).diagonal();
@@ -373,7 +393,6 @@ VertexFitReport fitVertexPositions(const IndexedMesh& surface, const std::vector
     jacobian.setFromTriplets(entries.begin(), entries.end());
   }
 
-  const Target target(surface);
   const std::vector<Vec3> start = positions;
   std::vector<Vec3> x = positions;
   std::vector<Residual> rs;

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace symremesh {
@@ -46,9 +47,31 @@ struct VertexFitReport {
 // Returns the vertices (indices into `positions`) of the faces a candidate position set breaks.
 using BrokenVertices = std::function<std::vector<int>(const std::vector<Vec3>& positions)>;
 
+// The input surface prepared for a fit: a copy of it, its AABB tree, its area-weighted vertex
+// normals and its samples. On a large input this costs about one fit step (Igea, 268K faces:
+// 0.17 s), so the meshing builds it on a thread of its own while it triangulates.
+class VertexFitTarget {
+ public:
+  explicit VertexFitTarget(IndexedMesh surface);
+  ~VertexFitTarget();
+  VertexFitTarget(const VertexFitTarget&) = delete;
+  VertexFitTarget& operator=(const VertexFitTarget&) = delete;
+
+  struct Data;
+  const Data& data() const { return *data_; }
+
+ private:
+  std::unique_ptr<Data> data_;
+};
+
 // Moves `positions` (the vertices of the triangles `faces`) towards `surface`, keeping the mirror
 // groups of `planes` exact; `broken` vets every step (may be empty: only the turn check then).
 // A fit that does not lower the objective leaves `positions` unchanged.
+VertexFitReport fitVertexPositions(const VertexFitTarget& surface, const std::vector<Plane>& planes,
+                                   const std::vector<std::array<int, 3>>& faces,
+                                   std::vector<Vec3>& positions, const VertexFitOptions& options,
+                                   const BrokenVertices& broken = {});
+// The same with the target built on the spot.
 VertexFitReport fitVertexPositions(const IndexedMesh& surface, const std::vector<Plane>& planes,
                                    const std::vector<std::array<int, 3>>& faces,
                                    std::vector<Vec3>& positions, const VertexFitOptions& options,
