@@ -181,18 +181,46 @@ struct Samples {
   std::vector<double> weights;  // their areas
 };
 
+// The input side's points: every vertex, weighted by its area, up to kMaxSamplesPerSide vertices;
+// on a larger input as many area-uniform points, stratified and drawn by a fixed generator (a
+// stride over the vertices follows the order they were made in: on a subdivided mesh it kept
+// mostly one kind of vertex).
 Samples surfaceSamples(const IndexedMesh& surface) {
-  std::vector<double> area(surface.numVertices(), 0.0);
-  for (std::size_t f = 0; f < surface.numFaces(); ++f) {
-    const double a = triangleArea(surface, f) / 3.0;
-    for (int v : surface.triangles[f]) area[v] += a;
-  }
-  const std::size_t stride = std::max<std::size_t>(1, (surface.numVertices() + kMaxSamplesPerSide - 1) / kMaxSamplesPerSide);
   Samples s;
-  for (std::size_t v = 0; v < surface.numVertices(); v += stride) {
-    if (!(area[v] > 0.0)) continue;
-    s.points.push_back(surface.positions[v]);
-    s.weights.push_back(area[v] * static_cast<double>(stride));
+  if (surface.numVertices() <= kMaxSamplesPerSide) {
+    std::vector<double> area(surface.numVertices(), 0.0);
+    for (std::size_t f = 0; f < surface.numFaces(); ++f) {
+      const double a = triangleArea(surface, f) / 3.0;
+      for (int v : surface.triangles[f]) area[v] += a;
+    }
+    for (std::size_t v = 0; v < surface.numVertices(); ++v) {
+      if (!(area[v] > 0.0)) continue;
+      s.points.push_back(surface.positions[v]);
+      s.weights.push_back(area[v]);
+    }
+    return s;
+  }
+  std::vector<double> cumulative(surface.numFaces());
+  double total = 0.0;
+  for (std::size_t f = 0; f < surface.numFaces(); ++f) cumulative[f] = total += triangleArea(surface, f);
+  if (!(total > 0.0)) return s;
+  std::uint64_t state = 0x5eed;
+  auto uniform = [&state] {  // splitmix64
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  const std::size_t count = kMaxSamplesPerSide;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double target = (static_cast<double>(i) + uniform()) / static_cast<double>(count) * total;
+    const std::size_t f = std::min<std::size_t>(
+        std::lower_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin(), surface.numFaces() - 1);
+    const auto& t = surface.triangles[f];
+    const double r1 = std::sqrt(uniform()), r2 = uniform();
+    s.points.push_back((1.0 - r1) * surface.positions[t[0]] + r1 * (1.0 - r2) * surface.positions[t[1]] +
+                       r1 * r2 * surface.positions[t[2]]);
+    s.weights.push_back(total / static_cast<double>(count));
   }
   return s;
 }
