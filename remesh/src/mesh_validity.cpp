@@ -19,6 +19,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -37,6 +38,41 @@ std::uint64_t edgeKey(int a, int b) {
 int findRoot(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
+}
+
+// Faces lower than kDegenerateHeight x diagonal.
+std::vector<int> degenerateFaces(const MeshPoints& points, const DualMesh& dual, double diagonal) {
+  std::vector<int> out;
+  for (int f = 0; f < static_cast<int>(dual.faces.size()); ++f) {
+    const Vec3& a = points.points[dual.faces[f][0]].position;
+    const Vec3& b = points.points[dual.faces[f][1]].position;
+    const Vec3& c = points.points[dual.faces[f][2]].position;
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const double height = longest > 0.0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+    if (height < kDegenerateHeight * diagonal) out.push_back(f);
+  }
+  return out;
+}
+
+// Pairs of intersecting faces (CGAL PMP), or nothing when the half-edge structure refuses the
+// faces (not a manifold).
+std::optional<std::vector<std::pair<int, int>>> intersectingFaces(const MeshPoints& points, const DualMesh& dual) {
+  std::vector<char> used(points.size(), 0);
+  for (const auto& t : dual.faces)
+    for (int v : t) used[v] = 1;
+  SurfaceMesh out;
+  std::vector<SurfaceMesh::Vertex_index> vertexOf(points.size());
+  for (int p = 0; p < points.size(); ++p) {
+    if (used[p]) vertexOf[p] = out.add_vertex(toPoint3(points.points[p].position));
+  }
+  for (const auto& t : dual.faces) out.add_face(vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]]);
+  if (out.number_of_faces() != dual.faces.size()) return std::nullopt;
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(out, std::back_inserter(pairs));
+  std::vector<std::pair<int, int>> result;
+  result.reserve(pairs.size());
+  for (const auto& [f, g] : pairs) result.emplace_back(static_cast<int>(f.idx()), static_cast<int>(g.idx()));
+  return result;
 }
 
 }  // namespace
@@ -159,16 +195,9 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   }
 
   // Phase 3: degenerate faces.
-  for (int f = 0; f < nf; ++f) {
-    const Vec3& a = points.points[dual.faces[f][0]].position;
-    const Vec3& b = points.points[dual.faces[f][1]].position;
-    const Vec3& c = points.points[dual.faces[f][2]].position;
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const double height = longest > 0.0 ? (b - a).cross(c - a).norm() / longest : 0.0;
-    if (height < kDegenerateHeight * mesh.diagonal) {
-      check.degenerateFaces += 1;
-      badFace[f] = 1;
-    }
+  for (int f : degenerateFaces(points, dual, mesh.diagonal)) {
+    check.degenerateFaces += 1;
+    badFace[f] = 1;
   }
 
   // Phase 3b: folds (dropped bubbles): the repair puts a point inside each side, where it lies.
@@ -231,23 +260,15 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   if (selfIntersections && check.nonManifoldEdges == 0 && check.nonManifoldVertices == 0 &&
       check.degenerateFaces == 0 &&
       check.wrongBorderEdges == 0) {
-    SurfaceMesh out;
-    std::vector<SurfaceMesh::Vertex_index> vertexOf(points.size());
-    for (int p = 0; p < points.size(); ++p) {
-      if (start[p + 1] > start[p]) vertexOf[p] = out.add_vertex(toPoint3(points.points[p].position));
-    }
-    for (const auto& t : dual.faces) out.add_face(vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]]);
-    if (static_cast<int>(out.number_of_faces()) == nf) {
-      std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
-      CGAL::Polygon_mesh_processing::self_intersections(out, std::back_inserter(pairs));
-      check.selfIntersections = static_cast<int>(pairs.size());
+    if (const auto pairs = intersectingFaces(points, dual)) {
+      check.selfIntersections = static_cast<int>(pairs->size());
       std::set<int> crossing;
-      for (const auto& [f, g] : pairs) {
-        badFace[f.idx()] = badFace[g.idx()] = 1;
-        check.intersectingFaces.push_back(dual.faceSource[f.idx()]);
-        check.intersectingFaces.push_back(dual.faceSource[g.idx()]);
-        for (int v : dual.faces[f.idx()]) crossing.insert(v);
-        for (int v : dual.faces[g.idx()]) crossing.insert(v);
+      for (const auto& [f, g] : *pairs) {
+        badFace[f] = badFace[g] = 1;
+        check.intersectingFaces.push_back(dual.faceSource[f]);
+        check.intersectingFaces.push_back(dual.faceSource[g]);
+        for (int v : dual.faces[f]) crossing.insert(v);
+        for (int v : dual.faces[g]) crossing.insert(v);
       }
       check.intersectingPoints.assign(crossing.begin(), crossing.end());
     } else {
@@ -294,6 +315,25 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   check.badPatches.assign(badPatches.begin(), badPatches.end());
   check.badPoints.assign(badPoints.begin(), badPoints.end());
   return check;
+}
+
+std::vector<int> geometricDefectPoints(const MeshPoints& points, const DualMesh& dual, double diagonal,
+                                       bool selfIntersections) {
+  std::set<int> bad;
+  const std::vector<int> degenerate = degenerateFaces(points, dual, diagonal);
+  for (int f : degenerate) bad.insert(dual.faces[f].begin(), dual.faces[f].end());
+  if (selfIntersections && degenerate.empty()) {
+    const auto pairs = intersectingFaces(points, dual);
+    if (!pairs) {  // cannot happen for moves of a valid mesh's points; blame every point
+      for (const auto& t : dual.faces) bad.insert(t.begin(), t.end());
+    } else {
+      for (const auto& [f, g] : *pairs) {
+        bad.insert(dual.faces[f].begin(), dual.faces[f].end());
+        bad.insert(dual.faces[g].begin(), dual.faces[g].end());
+      }
+    }
+  }
+  return {bad.begin(), bad.end()};
 }
 
 bool selfIntersects(const SurfaceMesh& mesh) {

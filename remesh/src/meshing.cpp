@@ -158,21 +158,17 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   report.fullFallbacks = repair.fullFallbacks;
   clock.lap("meshing: triangulate and repair");
 
-  // Phase 4: the vertex fit, each step vetted by the same checks (lost features aside).
+  // Phase 4: the vertex fit, each step vetted by the geometric checks (degenerate faces, and
+  // self-intersections where they are checked).
   if (report.valid && !report.fellBackToInput && options.fit.iterations > 0) {
     std::vector<Vec3> positions(points.size());
     for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
     const std::unique_ptr<VertexFitTarget> surface = fitTarget.get();
     MeshPoints trial = points;
+    // Moves keep the connectivity, so only the geometric checks can fail.
     const BrokenVertices broken = [&](const std::vector<Vec3>& candidate) {
       for (int p = 0; p < trial.size(); ++p) trial.points[p].position = candidate[p];
-      const ValidityCheck c = checkDualMesh(mesh, chords, trial, dual, checkIntersections, 0.0);
-      std::vector<int> bad = c.badPoints;
-      bad.insert(bad.end(), c.intersectingPoints.begin(), c.intersectingPoints.end());
-      if (!c.valid() && bad.empty()) {  // broken with no point to blame: take every move back
-        for (const auto& t : dual.faces) bad.insert(bad.end(), t.begin(), t.end());
-      }
-      return bad;
+      return geometricDefectPoints(trial, dual, mesh.diagonal, checkIntersections);
     };
     report.fit = fitVertexPositions(*surface, mesh.planes, dual.faces, positions, options.fit, broken);
     for (int p = 0; p < points.size(); ++p) points.points[p].position = positions[p];

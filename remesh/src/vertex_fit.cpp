@@ -490,9 +490,14 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
       std::vector<int> bad = turnedVertices(candidate, start, faces);
       if (bad.empty() && broken) bad = broken(candidate);
       if (bad.empty()) break;
+      // Each group once per attempt, however many of its vertices the check named.
+      std::vector<int> roots;
+      for (int v : bad) roots.push_back(groups.root[v]);
+      std::sort(roots.begin(), roots.end());
+      roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
       bool changed = false;
-      for (int v : bad) {
-        double& s = scale[groups.root[v]];
+      for (int r : roots) {
+        double& s = scale[r];
         if (s == 0.0) continue;
         s = attempt >= options.maxHalvings ? 0.0 : 0.5 * s;
         changed = true;

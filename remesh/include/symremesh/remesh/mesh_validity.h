@@ -50,6 +50,12 @@ struct ValidityCheck {
 ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
                             const DualMesh& dual, bool selfIntersections = true, double maxDeviation = 0.0);
 
+// The geometric half of checkDualMesh, for moves of the points of a mesh whose connectivity is
+// valid: the points of degenerate faces and (when `selfIntersections` and none is degenerate) of
+// intersecting faces, sorted.
+std::vector<int> geometricDefectPoints(const MeshPoints& points, const DualMesh& dual, double diagonal,
+                                       bool selfIntersections);
+
 // Collapses the shortest edge of every degenerate face where the link condition allows it (the
 // point of higher rank merges into the other, so mirrored faces collapse alike); returns the
 // number of collapses.
