@@ -23,7 +23,9 @@ using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 
 constexpr std::size_t kMaxSamplesPerSide = 10000;  // residuals per side and step at most
-constexpr double kMaxTurnCos = 0.5;                // a face may turn by at most 60 degrees
+constexpr double kMaxTurnCos = 0.17;               // a face may turn by at most 80 degrees (60:
+                                                   // 4 ... 5 % more RMSD on the bunny, Igea and
+                                                   // the sacrum-sized mesh, the steps held back)
 
 // Closest point of a triangle to p, as barycentric weights (Ericson, Real-Time Collision
 // Detection §5.1.5).
@@ -343,7 +345,7 @@ double residuals(const Target& target, const std::vector<Vec3>& x, const std::ve
   return objective;
 }
 
-// Faces that turned by more than 60 degrees from `reference`, as their vertices.
+// Faces that turned by more than 80 degrees from `reference`, as their vertices.
 std::vector<int> turnedVertices(const std::vector<Vec3>& x, const std::vector<Vec3>& reference,
                                 const std::vector<std::array<int, 3>>& faces) {
   std::vector<int> bad;

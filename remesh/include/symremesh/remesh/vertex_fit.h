@@ -7,7 +7,7 @@
 // each other's exact mirror image in a plane (or their own: on the plane) move as one: a group of
 // them shares one displacement mapped by the reflections, restricted to the subspace every
 // reflection cycle of the group leaves fixed. A step that would break the output (the caller's
-// check, or a face turning by more than 60 degrees) is halved for the groups of the offending
+// check, or a face turning by more than 80 degrees) is halved for the groups of the offending
 // vertices, down to no move at all.
 #pragma once
 
