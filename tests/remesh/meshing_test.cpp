@@ -273,7 +273,7 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
 // mirror-symmetric inputs with their plane (moved rigidly) give an output whose symmetry error is
 // at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6.
 // Halves tessellated differently are only symmetric where a follower patch's chords correspond
-// point for point to its lead's: 8.2e-5 and 3.7e-4 with the vertex fit (177 of 179 and 168 of 174
+// point for point to its lead's: 7.5e-5 and 3.5e-4 with the vertex fit (177 of 179 and 168 of 174
 // anchors paired; 2.4e-4 and 4.1e-4 without it), so the 1e-4 target is missed on seed 2 and this
 // only guards against regressions (2e-3).
 TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
@@ -319,7 +319,7 @@ TEST(RemeshSurface, SeamAHairOffThePlaneStaysExactlySymmetric) {
 // Halves tessellated differently: the negative side taking the positive side's patch layout
 // (MeshingOptions::mirrorLabels) lets more follower patches copy their lead's triangles, so more
 // of the output is an exact mirror image and the symmetry error drops (measured with the vertex
-// fit: 3.7e-4 -> 8.1e-5 and 4.0e-4 -> 3.6e-4 of the diagonal; mirrored faces 80 % -> 97 % and
+// fit: 4.3e-4 -> 7.4e-5 and 4.0e-4 -> 3.4e-4 of the diagonal; mirrored faces 80 % -> 97 % and
 // 90.6 % -> 90.7 %).
 TEST(RemeshSurface, MirroredLabelsMakeDifferentlyTessellatedHalvesMoreSymmetric) {
   const int levels = underSanitizer() ? 4 : 5;
