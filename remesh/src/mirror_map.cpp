@@ -1,17 +1,15 @@
 // Nearest-mirror-face maps (paper §3.2): when face Δ joins patch (P, T), the faces nearest to its
 // mirror images are pushed for P's other transforms. The map is precomputed once: reflect every
-// face centroid, find the closest point of the surface with a CGAL AABB tree (its distance queries
-// are const and thread-safe once accelerate_distance_queries() has built the search tree), keep
-// that primitive. The same query yields the per-face support of user-typed planes, which come
+// face centroid, find the closest point of the surface with the core's triangle tree (a CGAL AABB
+// tree; its queries are const and thread-safe), keep that triangle. Consecutive faces are mostly
+// neighbours, so each query starts from the answer to the previous one in its chunk. The same query yields the per-face support of user-typed planes, which come
 // without one (§4.2 segments the mesh by the planes' support).
 #include "symremesh/remesh/mirror_map.h"
 
 #include "symremesh/core/errors.h"
 #include "symremesh/core/parallel.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
+#include "symremesh/core/triangle_tree.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,14 +23,6 @@ void MirrorMapOptions::validate() const {
     throw UsageError("mirror support angle must be in (0, 180] degrees");
 }
 
-namespace {
-
-using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
-using Traits = CGAL::AABB_traits<Kernel, Primitive>;
-using Tree = CGAL::AABB_tree<Traits>;
-
-}  // namespace
-
 MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
                              const std::vector<Plane>& planes, const MirrorMapOptions& options) {
   options.validate();
@@ -43,31 +33,49 @@ MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
   maps.support.assign(planes.size(), std::vector<float>(n, 0.0f));
   if (planes.empty() || n == 0) return maps;
 
-  // Phase 1: the tree over all faces, with its distance-query acceleration built up front.
-  Tree tree(CGAL::faces(mesh).first, CGAL::faces(mesh).second, mesh);
-  tree.build();
-  tree.accelerate_distance_queries();
+  // Phase 1: the tree over all faces, triangle i = face faceIndex[i].
+  std::vector<Vec3> positions(mesh.number_of_vertices());
+  std::vector<int> vertexIndex(mesh.num_vertices(), -1);
+  int nv = 0;
+  for (auto v : mesh.vertices()) {
+    vertexIndex[v.idx()] = nv;
+    positions[nv++] = toVec3(mesh.point(v));
+  }
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> faceIndex;
+  triangles.reserve(mesh.number_of_faces());
+  faceIndex.reserve(mesh.number_of_faces());
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (k < 3) t[k++] = vertexIndex[v.idx()];
+    triangles.push_back(t);
+    faceIndex.push_back(static_cast<int>(f.idx()));
+  }
+  const TriangleTree tree(positions, triangles);
 
   // Phase 2: per plane and face, the closest surface point to the reflected centroid.
   const double scale = faces.diagonal > 0.0 ? faces.diagonal : 1.0;
   const double cosAngle = std::cos(options.supportAngle * 3.14159265358979323846 / 180.0);
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const Plane& plane = planes[k];
-    parallelFor(
-        n,
-        [&](std::size_t f) {
-          const Vec3 mirrored = plane.reflectPoint(faces.centroid[f]);
-          const auto hit = tree.closest_point_and_primitive(toPoint3(mirrored));
-          const int g = static_cast<int>(hit.second.idx());
-          const double distance = (toVec3(hit.first) - mirrored).norm() / scale;
-          maps.face[k][f] = g;
-          maps.distance[k][f] = distance;
-          // Phase 3: support: close to the surface with an agreeing normal.
-          const bool agrees = plane.reflectVector(faces.normal[f]).dot(faces.normal[g]) >= cosAngle;
-          const double s = agrees ? 1.0 - distance / options.supportDistance : 0.0;
-          maps.support[k][f] = static_cast<float>(std::clamp(s, 0.0, 1.0));
-        },
-        /*grain=*/256);
+    parallelForChunks(n, /*grain=*/256, [&](std::size_t begin, std::size_t end) {
+      int hint = -1;
+      for (std::size_t f = begin; f < end; ++f) {
+        const Vec3 mirrored = plane.reflectPoint(faces.centroid[f]);
+        const TriangleTree::Closest hit = tree.closest(mirrored, hint);
+        hint = hit.triangle;
+        const int g = faceIndex[hit.triangle];
+        const double distance = std::sqrt(hit.squaredDistance) / scale;
+        maps.face[k][f] = g;
+        maps.distance[k][f] = distance;
+        // Phase 3: support: close to the surface with an agreeing normal.
+        const bool agrees = plane.reflectVector(faces.normal[f]).dot(faces.normal[g]) >= cosAngle;
+        const double s = agrees ? 1.0 - distance / options.supportDistance : 0.0;
+        maps.support[k][f] = static_cast<float>(std::clamp(s, 0.0, 1.0));
+      }
+    });
   }
   return maps;
 }
