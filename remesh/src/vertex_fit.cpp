@@ -27,38 +27,6 @@ constexpr double kMaxTurnCos = 0.17;               // a face may turn by at most
                                                    // 4 ... 5 % more RMSD on the bunny, Igea and
                                                    // the sacrum-sized mesh, the steps held back)
 
-// Closest point of a triangle to p, as barycentric weights (Ericson, Real-Time Collision
-// Detection §5.1.5).
-Vec3 closestBarycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return {1.0, 0.0, 0.0};
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return {0.0, 1.0, 0.0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double v = d1 / (d1 - d3);
-    return {1.0 - v, v, 0.0};
-  }
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return {0.0, 0.0, 1.0};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double w = d2 / (d2 - d6);
-    return {1.0 - w, 0.0, w};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0.0, 1.0 - w, w};
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  const double v = vb * denom, w = vc * denom;
-  return {1.0 - v - w, v, w};
-}
-
 // Mirror groups: δ_v = L_v δ_root, and the root's displacement lies in the span of `basis`.
 struct MirrorGroups {
   std::vector<int> root;
@@ -285,46 +253,55 @@ struct Target {
   }
 };
 
+// The triangles the previous evaluation found, as hints for the next: per input point its output
+// triangle, per output triangle the input triangle nearest to its first quadrature point.
+struct Hints {
+  std::vector<int> forward;
+  std::vector<int> backward;
+};
+
 double residuals(const Target& target, const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& faces,
-                 std::vector<Residual>& out) {
+                 std::vector<Residual>& out, Hints& hints) {
   const IndexedMesh& surface = target.mesh;
   const Samples& input = target.samples;
+  hints.forward.resize(input.points.size(), -1);
+  hints.backward.resize(faces.size(), -1);
   // Input -> output.
   const TriangleTree outputTree(x, faces);
   std::vector<Residual> forward(input.points.size());
   parallelFor(input.points.size(), [&](std::size_t i) {
     const Vec3& p = input.points[i];
-    const int f = outputTree.closestTriangle(p);
-    const auto& t = faces[f];
-    const Vec3 b = closestBarycentric(p, x[t[0]], x[t[1]], x[t[2]]);
-    const Vec3 s = b[0] * x[t[0]] + b[1] * x[t[1]] + b[2] * x[t[2]];
-    const Vec3 d = s - p;
+    const TriangleTree::Closest c = outputTree.closest(p, hints.forward[i]);
+    hints.forward[i] = c.triangle;
+    const Vec3 d = c.point - p;
     const double len = d.norm();
-    const Vec3 dir = len > 1e-300 ? Vec3(d / len) : unitNormal(x, t);
-    forward[i] = {input.weights[i], dir.dot(d), dir, f, b};
+    const Vec3 dir = len > 1e-300 ? Vec3(d / len) : unitNormal(x, faces[c.triangle]);
+    forward[i] = {input.weights[i], dir.dot(d), dir, c.triangle, c.barycentric};
   }, 256);
   // Output -> input.
   // As many points as on the input side, 4 per face at least.
   const std::size_t count = std::min(kMaxSamplesPerSide, std::max(input.points.size(), 4 * faces.size()));
   std::vector<Residual> backward = outputQuadrature(x, faces, count);
+  std::vector<int> nearest(backward.size());
   parallelFor(backward.size(), [&](std::size_t i) {
     Residual& r = backward[i];
     const auto& t = faces[r.face];
     const Vec3 s = r.bary[0] * x[t[0]] + r.bary[1] * x[t[1]] + r.bary[2] * x[t[2]];
-    const int g = target.tree.closestTriangle(s);
-    const auto& u = surface.triangles[g];
-    const Vec3 b = closestBarycentric(s, surface.positions[u[0]], surface.positions[u[1]], surface.positions[u[2]]);
-    const Vec3 q = b[0] * surface.positions[u[0]] + b[1] * surface.positions[u[1]] + b[2] * surface.positions[u[2]];
+    const TriangleTree::Closest c = target.tree.closest(s, hints.backward[r.face]);
+    nearest[i] = c.triangle;
+    const Vec3& b = c.barycentric;
+    const auto& u = surface.triangles[c.triangle];
     Vec3 n = b[0] * target.vertexNormals[u[0]] + b[1] * target.vertexNormals[u[1]] + b[2] * target.vertexNormals[u[2]];
     const double length = n.norm();
     n = length > 1e-12 ? Vec3(n / length) : unitNormal(surface.positions, u);
     if (n.isZero(0.0)) {
-      const double len = (s - q).norm();
-      n = len > 1e-300 ? Vec3((s - q) / len) : Vec3::Zero();
+      const double len = (s - c.point).norm();
+      n = len > 1e-300 ? Vec3((s - c.point) / len) : Vec3::Zero();
     }
     r.direction = n;
-    r.value = n.dot(s - q);
+    r.value = n.dot(s - c.point);
   }, 256);
+  for (std::size_t i = backward.size(); i-- > 0;) hints.backward[backward[i].face] = nearest[i];
   auto meanSquare = [](const std::vector<Residual>& rs) {
     double sw = 0.0, s = 0.0;
     for (const Residual& r : rs) sw += r.weight, s += r.weight * r.value * r.value;
@@ -409,26 +386,24 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
     unknowns += static_cast<int>(groups.basis[v].cols());
   }
   if (unknowns == 0) return report;
-  // J: 3n x unknowns, δ = J z.
-  Eigen::SparseMatrix<double> jacobian(3 * n, unknowns);
-  {
-    std::vector<Eigen::Triplet<double>> entries;
-    for (int v = 0; v < n; ++v) {
-      const int r = groups.root[v];
-      const Eigen::MatrixXd block = groups.toRoot[v] * groups.basis[r];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < block.cols(); ++j)
-          if (block(i, j) != 0.0) entries.emplace_back(3 * v + i, column[r] + j, block(i, j));
-    }
-    jacobian.setFromTriplets(entries.begin(), entries.end());
+  // δ_v = J_v z[col_v .. col_v + k_v): J_v = (map to the root) x (the root's free basis), 3 x k_v,
+  // stored zero-padded to 3 x 3.
+  std::vector<Mat3> vertexMap(n, Mat3::Zero());
+  std::vector<int> vertexColumn(n), vertexFree(n);
+  for (int v = 0; v < n; ++v) {
+    const int r = groups.root[v];
+    vertexFree[v] = static_cast<int>(groups.basis[r].cols());
+    vertexColumn[v] = column[r];
+    vertexMap[v].leftCols(vertexFree[v]) = groups.toRoot[v] * groups.basis[r];
   }
-
   const std::vector<Vec3> start = positions;
   std::vector<Vec3> x = positions;
   std::vector<Residual> rs;
-  double objective = residuals(target, x, faces, rs);
+  Hints hints;
+  double objective = residuals(target, x, faces, rs, hints);
   report.objectiveBefore = std::sqrt(objective) / diagonal;
 
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int step = 0; step < options.iterations; ++step) {
     // Per-face 9 x 9 blocks of the normal equations, accumulated face by face.
     std::vector<int> faceStart(faces.size() + 1, 0);
@@ -454,41 +429,51 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
       blocks[f] = h;
       gradients[f] = g;
     }, 16);
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(81 * faces.size() + 3 * n);
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * n);
+    // The normal equations in the reduced unknowns, J^T H J z = -J^T g, assembled block by block
+    // (J_a^T H_ab J_b per face and vertex pair); the pattern is the same at every step, so it is
+    // analysed once.
     double trace = 0.0;
+    for (const Mat9& h : blocks) trace += h.trace();
+    // Pull back to the start: damping x the mean diagonal, on |x + δ - x0|^2.
+    const double lambda = options.damping * trace / (3.0 * n);
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(81 * faces.size() + 9 * n);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+    auto add = [&](int a, int b, const Mat3& block) {
+      const Mat3 m = vertexMap[a].transpose() * block * vertexMap[b];
+      for (int i = 0; i < vertexFree[a]; ++i)
+        for (int j = 0; j < vertexFree[b]; ++j) entries.emplace_back(vertexColumn[a] + i, vertexColumn[b] + j, m(i, j));
+    };
+    auto addGradient = [&](int v, const Vec3& gv) {
+      const Vec3 r = vertexMap[v].transpose() * gv;
+      for (int i = 0; i < vertexFree[v]; ++i) rhs[vertexColumn[v] + i] -= r[i];
+    };
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const auto& t = faces[f];
       for (int a = 0; a < 3; ++a) {
-        g.segment<3>(3 * t[a]) += gradients[f].segment<3>(3 * a);
-        for (int b = 0; b < 3; ++b)
-          for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) entries.emplace_back(3 * t[a] + i, 3 * t[b] + j, blocks[f](3 * a + i, 3 * b + j));
+        addGradient(t[a], gradients[f].segment<3>(3 * a));
+        for (int b = 0; b < 3; ++b) add(t[a], t[b], blocks[f].block<3, 3>(3 * a, 3 * b));
       }
-      trace += blocks[f].trace();
     }
-    // Pull back to the start: damping x the mean diagonal, on |x + δ - x0|^2.
-    const double lambda = options.damping * trace / (3.0 * n);
     for (int v = 0; v < n; ++v) {
-      for (int i = 0; i < 3; ++i) entries.emplace_back(3 * v + i, 3 * v + i, lambda);
-      g.segment<3>(3 * v) += lambda * (x[v] - start[v]);
+      add(v, v, lambda * Mat3::Identity());
+      addGradient(v, lambda * (x[v] - start[v]));
     }
-    Eigen::SparseMatrix<double> hessian(3 * n, 3 * n);
-    hessian.setFromTriplets(entries.begin(), entries.end());
-    const Eigen::SparseMatrix<double> reduced = jacobian.transpose() * hessian * jacobian;
-    const Eigen::VectorXd rhs = -(jacobian.transpose() * g);
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(reduced);
+    Eigen::SparseMatrix<double> reduced(unknowns, unknowns);
+    reduced.setFromTriplets(entries.begin(), entries.end());
+    if (step == 0) solver.analyzePattern(reduced);
+    solver.factorize(reduced);
     if (solver.info() != Eigen::Success) break;
     const Eigen::VectorXd z = solver.solve(rhs);
     if (solver.info() != Eigen::Success || !z.allFinite()) break;
-    const Eigen::VectorXd delta = jacobian * z;
+    std::vector<Vec3> delta(n);
+    for (int v = 0; v < n; ++v) delta[v] = vertexMap[v].leftCols(vertexFree[v]) * z.segment(vertexColumn[v], vertexFree[v]);
 
     // The step, halved per group where it breaks the output.
     std::vector<double> scale(n, 1.0);  // per root
     std::vector<Vec3> candidate(n);
     for (int attempt = 0;; ++attempt) {
-      for (int v = 0; v < n; ++v) candidate[v] = x[v] + scale[groups.root[v]] * delta.segment<3>(3 * v);
+      for (int v = 0; v < n; ++v) candidate[v] = x[v] + scale[groups.root[v]] * delta[v];
       std::vector<int> bad = turnedVertices(candidate, start, faces);
       if (bad.empty() && broken) bad = broken(candidate);
       if (bad.empty()) break;
@@ -510,7 +495,7 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
         break;
       }
     }
-    const double next = residuals(target, candidate, faces, rs);
+    const double next = residuals(target, candidate, faces, rs, hints);
     if (!(next < objective)) break;
     const double gain = 1.0 - next / objective;
     x = std::move(candidate);
