@@ -57,7 +57,7 @@ void refitProxies(const VsaMetric& metric, const FaceBuckets& buckets,
         fitted.error = error;
         proxies[p] = fitted;
       },
-      /*grain=*/4);
+      buckets.grain());
 }
 
 double totalError(const std::vector<Proxy>& proxies) {

@@ -63,7 +63,10 @@ ProxyMoments& ProxyMoments::operator-=(const ProxyMoments& o) {
 
 VsaMetric::VsaMetric(const FaceGeometry& faces, const std::vector<Plane>& planes, double alpha)
     : faces_(faces), planes_(planes), alpha_(alpha),
-      normalWeight_((1.0 - alpha) * faces.averageArea) {}
+      normalWeight_((1.0 - alpha) * faces.averageArea) {
+  terms_.resize(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) terms_[f] = {faces.normal[f], faces.area[f], faces.centroid[f]};
+}
 
 ProxyMoments VsaMetric::moments(int f, int t) const {
   const double a = faces_.area[f];

@@ -31,8 +31,10 @@
 #include "symremesh/remesh/vsa_metric.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace symremesh {
@@ -57,31 +59,57 @@ struct Seed {
   int transform = 0;
 };
 
+// A queue entry: the error, then (face, proxy, transform) packed into one key whose integer order
+// is their lexicographic order: a total tie break, so the flood is reproducible.
+constexpr int kMaxQueueProxies = 1 << 24;
+constexpr int kMaxQueueTransforms = 1 << 8;
 struct QueueEntry {
   double error;
-  int face;
-  int proxy;
-  int transform;
-  // Min-heap order with a total tie break, so the flood is reproducible.
-  bool operator>(const QueueEntry& o) const {
-    if (error != o.error) return error > o.error;
-    if (face != o.face) return face > o.face;
-    if (proxy != o.proxy) return proxy > o.proxy;
-    return transform > o.transform;
-  }
+  std::uint64_t key;
+  QueueEntry(double e, int face, int proxy, int transform)
+      : error(e),
+        key(static_cast<std::uint64_t>(face) << 32 | static_cast<std::uint64_t>(proxy) << 8 |
+            static_cast<std::uint64_t>(transform)) {}
+  int face() const { return static_cast<int>(key >> 32); }
+  int proxy() const { return static_cast<int>((key >> 8) & 0xffffff); }
+  int transform() const { return static_cast<int>(key & 0xff); }
+  bool operator<(const QueueEntry& o) const { return error < o.error || (error == o.error && key < o.key); }
 };
-// A binary min-heap on a vector that keeps its capacity from one flood to the next.
+// A 4-ary min-heap on a vector that keeps its capacity from one flood to the next (the flood's
+// time is mostly its pops: 4 children per node halve the levels a pop walks down).
 class Queue {
  public:
   bool empty() const { return heap_.empty(); }
   const QueueEntry& top() const { return heap_.front(); }
   void push(const QueueEntry& e) {
+    std::size_t i = heap_.size();
     heap_.push_back(e);
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<QueueEntry>());
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if (!(e < heap_[parent])) break;
+      heap_[i] = heap_[parent];
+      i = parent;
+    }
+    heap_[i] = e;
   }
   void pop() {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<QueueEntry>());
+    const QueueEntry last = heap_.back();
     heap_.pop_back();
+    const std::size_t n = heap_.size();
+    if (n == 0) return;
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for (std::size_t c = first + 1; c < end; ++c)
+        if (heap_[c] < heap_[best]) best = c;
+      if (!(heap_[best] < last)) break;
+      heap_[i] = heap_[best];
+      i = best;
+    }
+    heap_[i] = last;
   }
   void clear() { heap_.clear(); }
 
@@ -124,7 +152,22 @@ struct VsaPartitioner::Impl {
   std::vector<std::string> warnings;
   std::vector<StageTiming> timings;
   Queue queue, fallback, lastResort;  // the flood's queues (members only to keep their memory)
-  std::vector<int> lastPush; // the flood's per-face record of the last entry pushed
+  // What the flood reads of a face, packed so one visit touches one or two cache lines (the
+  // flood is bound by memory on large meshes): fixed after construction ...
+  struct FloodFace {
+    std::array<int, 3> neighbours;
+    int mirror;      // mirrorFace[symmetry][f], -1 without a plane
+    int symmetry;    // faceSymmetry[f]
+    int preferred;   // preferred[f]
+  };
+  std::vector<FloodFace> floodFaces;
+  // ... and changed by it: the patch slot p * numTransforms + t (-1 while free) and the slot of
+  // the last entry pushed for the face.
+  struct FloodState {
+    int slot;
+    int lastPush;
+  };
+  std::vector<FloodState> floodState;
 
   int numTransforms() const { return part.numTransforms(); }
   int numProxies() const { return static_cast<int>(part.proxies.size()); }
@@ -231,6 +274,15 @@ struct VsaPartitioner::Impl {
                          " proxies were requested; using one proxy per component");
       targetProxies = numComponents;
     }
+    floodFaces.resize(n);
+    for (std::size_t f = 0; f < n; ++f) {
+      const int k = part.faceSymmetry[f];
+      floodFaces[f] = {neighbours[f], k >= 0 ? part.mirrorFace[k][f] : -1, k, preferred[f]};
+    }
+    if (targetProxies >= kMaxQueueProxies)
+      throw UsageError("at most " + std::to_string(kMaxQueueProxies - 1) + " proxies are supported");
+    if (numTransforms() >= kMaxQueueTransforms)
+      throw UsageError("at most " + std::to_string(kMaxQueueTransforms - 2) + " symmetry planes are supported");
     part.faceProxy.assign(n, -1);
     part.faceTransform.assign(n, 0);
   }
@@ -239,55 +291,54 @@ struct VsaPartitioner::Impl {
   void flood() {
     const std::size_t n = numFaces();
     const int numT = numTransforms();
-    std::vector<int>& label = part.faceProxy;
-    std::vector<int>& transform = part.faceTransform;
-    label.assign(n, -1);
-    transform.assign(n, 0);
+    floodState.assign(n, {-1, -1});
     std::vector<int> patchSize(static_cast<std::size_t>(numProxies()) * numT, 0);
     queue.clear();
     fallback.clear();
     lastResort.clear();
 
-    auto touchesPatch = [&](int f, int p, int t) {
-      for (int g : neighbours[f])
-        if (g >= 0 && label[g] == p && transform[g] == t) return true;
+    auto touchesPatch = [&](int f, int slot) {
+      for (int g : floodFaces[f].neighbours)
+        if (g >= 0 && floodState[g].slot == slot) return true;
       return false;
     };
     // The error of (face, proxy, transform) does not change during a flood, so an entry equal to
     // the last one pushed for a face is already queued: skip it (most duplicate pushes are of a
     // face touching several faces of one patch). A refused entry clears the record.
-    lastPush.assign(n, -1);
     auto pushOnce = [&](int g, int p, int t) {
-      const int key = p * numT + t;
-      if (lastPush[g] == key) return;
-      lastPush[g] = key;
-      queue.push({metric->error(g, t, part.proxies[p]), g, p, t});
+      const int slot = p * numT + t;
+      if (floodState[g].lastPush == slot) return;
+      floodState[g].lastPush = slot;
+      queue.push(QueueEntry(metric->error(g, t, part.proxies[p]), g, p, t));
     };
     auto assign = [&](int f, int p, int t) {
-      label[f] = p;
-      transform[f] = t;
-      ++patchSize[static_cast<std::size_t>(p) * numT + t];
+      const int slot = p * numT + t;
+      floodState[f].slot = slot;
+      ++patchSize[slot];
+      const FloodFace& face = floodFaces[f];
       // Neighbours for P, each with its preferred transform (or, failing that, ours).
-      for (int g : neighbours[f]) {
-        if (g < 0 || label[g] >= 0) continue;
-        const int tg = preferred[g];
+      for (int g : face.neighbours) {
+        if (g < 0 || floodState[g].slot >= 0) continue;
+        const FloodFace& other = floodFaces[g];
+        const int tg = other.preferred;
         pushOnce(g, p, tg);
         if (tg == t) continue;
-        const bool allowed = t == 0 || t == part.faceSymmetry[g] + 1;
-        (allowed ? fallback : lastResort).push({metric->error(g, t, part.proxies[p]), g, p, t});
+        const bool allowed = t == 0 || t == other.symmetry + 1;
+        (allowed ? fallback : lastResort).push(QueueEntry(metric->error(g, t, part.proxies[p]), g, p, t));
       }
-      // The face nearest to our mirror image, for P's paired transform.
-      const int k = t > 0 ? t - 1 : part.faceSymmetry[f];
-      if (k < 0 || (t > 0 && part.faceSymmetry[f] != k)) return;
-      const int g = part.mirrorFace[k][f];
+      // The face nearest to our mirror image, for P's paired transform (a patch with a
+      // reflection lies where the face's own plane is its strongest).
+      const int k = face.symmetry;
+      if (k < 0 || (t > 0 && t != k + 1)) return;
+      const int g = face.mirror;
       const int paired = t == 0 ? k + 1 : 0;
-      if (g >= 0 && label[g] < 0 && part.faceSymmetry[g] == k && preferred[g] == paired)
+      if (g >= 0 && floodState[g].slot < 0 && floodFaces[g].symmetry == k && floodFaces[g].preferred == paired)
         pushOnce(g, p, paired);
     };
 
     // Phase 1: the seeds.
     for (const Seed& s : seeds)
-      if (label[s.face] < 0) assign(s.face, s.proxy, s.transform);
+      if (floodState[s.face].slot < 0) assign(s.face, s.proxy, s.transform);
     // Phase 2: grow by increasing error; the fallback queue only when the main one is empty, the
     // last resort (a transform the face may not use) only when both are.
     while (!queue.empty() || !fallback.empty() || !lastResort.empty()) {
@@ -295,13 +346,22 @@ struct VsaPartitioner::Impl {
       Queue& from = main ? queue : (!fallback.empty() ? fallback : lastResort);
       const QueueEntry e = from.top();
       from.pop();
-      if (label[e.face] >= 0) continue;
-      const int size = patchSize[static_cast<std::size_t>(e.proxy) * numT + e.transform];
-      if (main && size > 0 && !touchesPatch(e.face, e.proxy, e.transform)) {
-        lastPush[e.face] = -1;
+      const int face = e.face(), proxy = e.proxy(), t = e.transform();
+      if (floodState[face].slot >= 0) continue;
+      const int slot = proxy * numT + t;
+      if (main && patchSize[slot] > 0 && !touchesPatch(face, slot)) {
+        floodState[face].lastPush = -1;
         continue;
       }
-      assign(e.face, e.proxy, e.transform);
+      assign(face, proxy, t);
+    }
+    // Phase 3: the labels.
+    part.faceProxy.resize(n);
+    part.faceTransform.resize(n);
+    for (std::size_t f = 0; f < n; ++f) {
+      const int slot = floodState[f].slot;
+      part.faceProxy[f] = slot >= 0 ? slot / numT : -1;
+      part.faceTransform[f] = slot >= 0 ? slot % numT : 0;
     }
   }
 
@@ -333,7 +393,7 @@ struct VsaPartitioner::Impl {
           for (int t = 0; t < numT; ++t)
             if (bestFace[t] >= 0) perProxy[p].push_back({bestFace[t], p, t});
         },
-        /*grain=*/4);
+        buckets.grain());
     seeds.clear();
     for (const auto& s : perProxy) seeds.insert(seeds.end(), s.begin(), s.end());
   }
@@ -390,7 +450,7 @@ struct VsaPartitioner::Impl {
             if (cumulative > target) break;
           }
         },
-        /*grain=*/4);
+        buckets.grain());
     return worst;
   }
 
@@ -479,7 +539,7 @@ struct VsaPartitioner::Impl {
             ++patchFaces[slot(p, t)];
           }
         },
-        /*grain=*/4);
+        buckets.grain());
     std::vector<ProxyMoments> whole(numP);
     std::vector<int> numPatches(numP, 0);
     for (int p = 0; p < numP; ++p)

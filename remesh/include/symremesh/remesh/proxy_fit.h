@@ -19,6 +19,12 @@ struct FaceBuckets {
   int size(int p) const { return offsets[p + 1] - offsets[p]; }
   const int* begin(int p) const { return faces.data() + offsets[p]; }
   const int* end(int p) const { return faces.data() + offsets[p + 1]; }
+  // Proxies per parallel chunk, so a chunk holds about `facesPerChunk` faces (4 at least): on a
+  // small mesh with many proxies, finer chunks cost more in waking threads than they save.
+  std::size_t grain(std::size_t facesPerChunk = 4096) const {
+    const std::size_t perChunk = faces.empty() ? 4 : facesPerChunk * offsets.size() / faces.size();
+    return perChunk > 4 ? perChunk : 4;
+  }
 };
 
 // faceProxy[f] in [0, numProxies) or -1 (unlabelled faces are left out).

@@ -64,9 +64,15 @@ class VsaMetric {
   }
   // E(f, P, t) as above (inline: the flood calls it for every queue push).
   double error(int f, int t, const Proxy& proxy) const {
-    const double position = alpha_ > 0.0 ? (centroid(f, t) - proxy.center).squaredNorm() : 0.0;
-    const double orientation = (normal(f, t) - proxy.normal).squaredNorm();
-    return faces_.area[f] * (alpha_ * position + normalWeight_ * orientation);
+    const FaceTerms& face = terms_[f];
+    const Vec3 n = t == 0 ? face.normal : planes_[t - 1].reflectVector(face.normal);
+    const double orientation = (n - proxy.normal).squaredNorm();
+    double position = 0.0;
+    if (alpha_ > 0.0) {
+      const Vec3 c = t == 0 ? face.centroid : planes_[t - 1].reflectPoint(face.centroid);
+      position = (c - proxy.center).squaredNorm();
+    }
+    return face.area * (alpha_ * position + normalWeight_ * orientation);
   }
   // Moments of face f mapped by t.
   ProxyMoments moments(int f, int t) const;
@@ -76,7 +82,15 @@ class VsaMetric {
   const FaceGeometry& faces() const { return faces_; }
 
  private:
+  // A face's terms of the error side by side (FaceGeometry keeps them in three arrays): the
+  // flood evaluates the error of faces in no cache-friendly order.
+  struct FaceTerms {
+    Vec3 normal;
+    double area;
+    Vec3 centroid;
+  };
   const FaceGeometry& faces_;
+  std::vector<FaceTerms> terms_;
   std::vector<Plane> planes_;
   double alpha_;
   double normalWeight_;  // (1 − α) A_avg
