@@ -64,14 +64,17 @@ MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
       int hint = -1;
       for (std::size_t f = begin; f < end; ++f) {
         const Vec3 mirrored = plane.reflectPoint(faces.centroid[f]);
-        const TriangleTree::Closest hit = tree.closest(mirrored, hint);
+        const Vec3 normal = plane.reflectVector(faces.normal[f]);
+        // Of faces equally near (the image nearest to a shared vertex or edge), the one whose
+        // normal agrees best: the face that corresponds.
+        const TriangleTree::Closest hit = tree.closest(mirrored, hint, normal);
         hint = hit.triangle;
         const int g = faceIndex[hit.triangle];
         const double distance = std::sqrt(hit.squaredDistance) / scale;
         maps.face[k][f] = g;
         maps.distance[k][f] = distance;
         // Phase 3: support: close to the surface with an agreeing normal.
-        const bool agrees = plane.reflectVector(faces.normal[f]).dot(faces.normal[g]) >= cosAngle;
+        const bool agrees = normal.dot(faces.normal[g]) >= cosAngle;
         const double s = agrees ? 1.0 - distance / options.supportDistance : 0.0;
         maps.support[k][f] = static_cast<float>(std::clamp(s, 0.0, 1.0));
       }

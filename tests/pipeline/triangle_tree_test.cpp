@@ -89,6 +89,25 @@ TEST(TriangleTree, PointsOnTheSurfaceAreAtDistanceZero) {
   }
 }
 
+TEST(TriangleTree, ATieGoesToThePreferredNormalThenToTheLowerIndex) {
+  // A ridge along the x axis: two triangles sloping down on either side; a point right above the
+  // ridge is equally near to both (its closest point lies on the shared edge).
+  const std::vector<Vec3> positions{{-1, 0, 0}, {1, 0, 0}, {0, 1, -1}, {0, -1, -1}};
+  const std::vector<std::array<int, 3>> triangles{{0, 1, 2}, {1, 0, 3}};
+  const TriangleTree tree(positions, triangles);
+  const Vec3 above(0.25, 0.0, 2.0);
+  const Vec3 first = (positions[1] - positions[0]).cross(positions[2] - positions[0]).normalized();
+  const Vec3 second = (positions[0] - positions[1]).cross(positions[3] - positions[1]).normalized();
+  for (int hint : {-1, 0, 1}) {
+    EXPECT_EQ(tree.closest(above, hint).triangle, 0) << "hint " << hint;
+    EXPECT_EQ(tree.closest(above, hint, first).triangle, 0) << "hint " << hint;
+    EXPECT_EQ(tree.closest(above, hint, second).triangle, 1) << "hint " << hint;
+    EXPECT_NEAR(tree.closest(above, hint, second).squaredDistance, 4.0, 1e-12);
+  }
+  // Off the ridge, the nearer triangle wins whatever the preference.
+  EXPECT_EQ(tree.closest(Vec3(0.25, -0.5, -0.4), -1, first).triangle, 1);
+}
+
 TEST(TriangleTree, AnEmptyTreeAnswersNoTriangle) {
   const TriangleTree tree(std::vector<Vec3>{}, std::vector<std::array<int, 3>>{});
   const TriangleTree::Closest c = tree.closest(Vec3(1, 2, 3), 5);

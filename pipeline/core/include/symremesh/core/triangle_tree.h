@@ -16,6 +16,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -79,10 +80,11 @@ class TriangleTree {
 
   std::size_t size() const { return triangles_.size(); }
 
-  // The closest point of the mesh to p; `hint` is a triangle index near the answer, or -1. An
-  // empty tree answers triangle -1 at infinite distance.
-  Closest closest(const Vec3& p, int hint = -1) const {
-    Walk walk(p, triangles_);
+  // The closest point of the mesh to p; `hint` is a triangle index near the answer, or -1. Of
+  // triangles equally near, the one whose normal agrees best with `prefer` (when not zero), then
+  // the lowest index. An empty tree answers triangle -1 at infinite distance.
+  Closest closest(const Vec3& p, int hint = -1, const Vec3& prefer = Vec3::Zero()) const {
+    Walk walk(p, prefer, triangles_);
     if (triangles_.empty()) return walk.best;
     if (hint < 0 || hint >= static_cast<int>(triangles_.size()))
       hint = static_cast<int>(tree_.best_hint(toPoint3(p)).second - triangles_.cbegin());
@@ -111,16 +113,45 @@ class TriangleTree {
     using Priority = double;
     Vec3 p;
     const std::vector<Triangle>& triangles;
+    Vec3 prefer;
     Closest best;
+    double bestAgreement = std::numeric_limits<double>::quiet_NaN();  // agreement(best), once a tie needs it
 
-    Walk(const Vec3& query, const std::vector<Triangle>& all) : p(query), triangles(all) {}
+    Walk(const Vec3& query, const Vec3& preferNormal, const std::vector<Triangle>& all)
+        : p(query), triangles(all), prefer(preferNormal) {}
+    // A tie (p nearest to an edge or a vertex that several triangles share) goes to the triangle
+    // whose unit normal agrees best with `prefer` when one is given, then to the lower index: the
+    // answer depends on the geometry only, not on the hint or the order of the walk.
     void visit(int index) {
       const Triangle& t = triangles[index];
       const Vec3 a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
       const Vec3 w = closestBarycentric(p, a, b, c);
       const Vec3 q = w[0] * a + w[1] * b + w[2] * c;
       const double d = (q - p).squaredNorm();
-      if (d < best.squaredDistance) best = {index, w, q, d};
+      const double band = 1e-12 * best.squaredDistance;
+      if (best.triangle < 0 || d < best.squaredDistance - band) {
+        best = {index, w, q, d};
+        bestAgreement = std::numeric_limits<double>::quiet_NaN();
+        return;
+      }
+      if (!(d <= best.squaredDistance + band)) return;
+      if (prefer.isZero(0.0)) {
+        if (index < best.triangle) best = {index, w, q, d};
+        return;
+      }
+      if (std::isnan(bestAgreement)) bestAgreement = agreement(best.triangle);
+      const double g = agreement(index);
+      if (g > bestAgreement || (g == bestAgreement && index < best.triangle)) {
+        best = {index, w, q, d};
+        bestAgreement = g;
+      }
+    }
+    double agreement(int i) const {
+      const Triangle& t = triangles[i];
+      const Vec3 a = corner(t, 0);
+      const Vec3 n = (corner(t, 1) - a).cross(corner(t, 2) - a);
+      const double len = n.norm();
+      return len > 0.0 ? n.dot(prefer) / len : -2.0;
     }
     double boxDistance(const CGAL::Bbox_3& box) const {
       double d = 0.0;
