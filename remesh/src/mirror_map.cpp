@@ -1,8 +1,7 @@
 // Nearest-mirror-face maps (paper §3.2): when face Δ joins patch (P, T), the faces nearest to its
 // mirror images are pushed for P's other transforms. The map is precomputed once: reflect every
 // face centroid, find the closest point of the surface with the core's triangle tree (a CGAL AABB
-// tree; its queries are const and thread-safe), keep that triangle. Consecutive faces are mostly
-// neighbours, so each query starts from the answer to the previous one in its chunk. The same query yields the per-face support of user-typed planes, which come
+// tree; its queries are const and thread-safe), keep that triangle. The same query yields the per-face support of user-typed planes, which come
 // without one (§4.2 segments the mesh by the planes' support).
 #include "symremesh/remesh/mirror_map.h"
 
@@ -60,15 +59,12 @@ MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
   const double cosAngle = std::cos(options.supportAngle * 3.14159265358979323846 / 180.0);
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const Plane& plane = planes[k];
-    parallelForChunks(n, /*grain=*/256, [&](std::size_t begin, std::size_t end) {
-      int hint = -1;
-      for (std::size_t f = begin; f < end; ++f) {
+    parallelFor(n, [&](std::size_t f) {
         const Vec3 mirrored = plane.reflectPoint(faces.centroid[f]);
         const Vec3 normal = plane.reflectVector(faces.normal[f]);
-        // Of faces equally near (the image nearest to a shared vertex or edge), the one whose
-        // normal agrees best: the face that corresponds.
-        const TriangleTree::Closest hit = tree.closest(mirrored, hint, normal);
-        hint = hit.triangle;
+        // No hint: of faces equally near (an image nearest to a vertex or an edge they share),
+        // the k-d tree's start and CGAL's walk pick CGAL's face, whatever the chunks.
+        const TriangleTree::Closest hit = tree.closest(mirrored);
         const int g = faceIndex[hit.triangle];
         const double distance = std::sqrt(hit.squaredDistance) / scale;
         maps.face[k][f] = g;
@@ -77,8 +73,7 @@ MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
         const bool agrees = normal.dot(faces.normal[g]) >= cosAngle;
         const double s = agrees ? 1.0 - distance / options.supportDistance : 0.0;
         maps.support[k][f] = static_cast<float>(std::clamp(s, 0.0, 1.0));
-      }
-    });
+    }, /*grain=*/256);
   }
   return maps;
 }

@@ -1,5 +1,6 @@
 // The core's triangle tree (closest point, triangle and barycentric weights) against a brute-force
-// scan, with and without hints, on procedural meshes; and Ericson's closest point on a triangle.
+// scan and CGAL's own query, with and without hints, on procedural meshes; and Ericson's closest
+// point on a triangle.
 #include "symremesh/core/triangle_tree.h"
 
 #include "shapes.h"
@@ -50,13 +51,21 @@ TEST(ClosestBarycentric, VerticesEdgesAndInterior) {
 }
 
 TEST(TriangleTree, MatchesABruteForceScanWithAndWithoutHints) {
+  using Triangle = Kernel::Triangle_3;
+  using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
   for (const IndexedMesh& mesh : std::vector<IndexedMesh>{icosphere(3), torus(24, 12), gridPatch(12)}) {
     const TriangleTree tree(mesh);
     ASSERT_EQ(tree.size(), mesh.numFaces());
+    std::vector<Triangle> cgalTriangles;
+    for (const auto& t : mesh.triangles)
+      cgalTriangles.emplace_back(toPoint3(mesh.positions[t[0]]), toPoint3(mesh.positions[t[1]]), toPoint3(mesh.positions[t[2]]));
+    CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> cgal(cgalTriangles.cbegin(), cgalTriangles.cend());
+    cgal.accelerate_distance_queries();
     Points random{7};
     for (int i = 0; i < 300; ++i) {
       const Vec3 p = random.point(1.5);
       const double expected = bruteForce(mesh, p);
+      EXPECT_NEAR(tree.squaredDistance(p), cgal.squared_distance(toPoint3(p)), 1e-12 * (1.0 + expected));
       const int hints[] = {-1, 0, static_cast<int>(mesh.numFaces()) - 1, i % static_cast<int>(mesh.numFaces())};
       for (int hint : hints) {
         const TriangleTree::Closest c = tree.closest(p, hint);
@@ -89,23 +98,20 @@ TEST(TriangleTree, PointsOnTheSurfaceAreAtDistanceZero) {
   }
 }
 
-TEST(TriangleTree, ATieGoesToThePreferredNormalThenToTheLowerIndex) {
+TEST(TriangleTree, ATieGoesToTheHint) {
   // A ridge along the x axis: two triangles sloping down on either side; a point right above the
   // ridge is equally near to both (its closest point lies on the shared edge).
   const std::vector<Vec3> positions{{-1, 0, 0}, {1, 0, 0}, {0, 1, -1}, {0, -1, -1}};
   const std::vector<std::array<int, 3>> triangles{{0, 1, 2}, {1, 0, 3}};
   const TriangleTree tree(positions, triangles);
-  const Vec3 above(0.25, 0.0, 2.0);
-  const Vec3 first = (positions[1] - positions[0]).cross(positions[2] - positions[0]).normalized();
-  const Vec3 second = (positions[0] - positions[1]).cross(positions[3] - positions[1]).normalized();
-  for (int hint : {-1, 0, 1}) {
-    EXPECT_EQ(tree.closest(above, hint).triangle, 0) << "hint " << hint;
-    EXPECT_EQ(tree.closest(above, hint, first).triangle, 0) << "hint " << hint;
-    EXPECT_EQ(tree.closest(above, hint, second).triangle, 1) << "hint " << hint;
-    EXPECT_NEAR(tree.closest(above, hint, second).squaredDistance, 4.0, 1e-12);
+  for (const Vec3& above : {Vec3(0.25, 0.0, 2.0), Vec3(-0.7, 0.0, 0.5), Vec3(0.0, 0.0, 10.0)}) {
+    EXPECT_EQ(tree.closest(above, 0).triangle, 0);
+    EXPECT_EQ(tree.closest(above, 1).triangle, 1);
+    EXPECT_NEAR(tree.closest(above, 1).squaredDistance, above.z() * above.z(), 1e-12);
   }
-  // Off the ridge, the nearer triangle wins whatever the preference.
-  EXPECT_EQ(tree.closest(Vec3(0.25, -0.5, -0.4), -1, first).triangle, 1);
+  // Off the ridge, the nearer triangle wins whatever the hint.
+  EXPECT_EQ(tree.closest(Vec3(0.25, -0.5, -0.4), 0).triangle, 1);
+  EXPECT_EQ(tree.closest(Vec3(0.25, 0.5, -0.4), 1).triangle, 0);
 }
 
 TEST(TriangleTree, AnEmptyTreeAnswersNoTriangle) {

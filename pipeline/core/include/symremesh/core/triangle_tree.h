@@ -2,11 +2,11 @@
 // the face nearest to a point, where on it). Queries are const and may run in parallel. Include it
 // only in translation units that already pay for CGAL headers.
 //
-// The query walks CGAL's tree with its own traversal: children nearest first, boxes and triangles
+// The query walks CGAL's tree in CGAL's order with its own traversal traits: boxes and triangles
 // measured in plain double arithmetic (Ericson's closest point on a triangle), starting from a
 // hint triangle when the caller has one (the answer to a nearby query) and from CGAL's k-d tree
 // of reference points otherwise. CGAL's own projection traits construct kernel objects for every
-// box and triangle; this walk is 2 ... 3x faster on the queries the fit and evaluate make.
+// box and triangle; this walk takes about half their time.
 #pragma once
 
 #include "symremesh/core/surface_mesh.h"
@@ -16,9 +16,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 
 #include <array>
-#include <cmath>
 #include <limits>
-#include <utility>
 #include <vector>
 
 namespace symremesh {
@@ -81,15 +79,23 @@ class TriangleTree {
   std::size_t size() const { return triangles_.size(); }
 
   // The closest point of the mesh to p; `hint` is a triangle index near the answer, or -1. Of
-  // triangles equally near, the one whose normal agrees best with `prefer` (when not zero), then
-  // the lowest index. An empty tree answers triangle -1 at infinite distance.
-  Closest closest(const Vec3& p, int hint = -1, const Vec3& prefer = Vec3::Zero()) const {
-    Walk walk(p, prefer, triangles_);
+  // triangles equally near (p nearest to an edge or a vertex they share): the hint if it is one
+  // of them, else the first that CGAL's left-first walk meets. Without a hint the walk starts, as
+  // CGAL's closest_point_and_primitive does, from the k-d tree's nearest first corner (CGAL's
+  // rounding differs: on a tie its answer may be the other triangle). An empty tree answers
+  // triangle -1 at infinite distance.
+  Closest closest(const Vec3& p, int hint = -1) const {
+    Walk walk(p, triangles_);
     if (triangles_.empty()) return walk.best;
-    if (hint < 0 || hint >= static_cast<int>(triangles_.size()))
-      hint = static_cast<int>(tree_.best_hint(toPoint3(p)).second - triangles_.cbegin());
-    walk.visit(hint);
-    tree_.traversal_with_priority(toPoint3(p), walk);
+    if (hint >= 0 && hint < static_cast<int>(triangles_.size())) {
+      walk.visit(hint);
+    } else {
+      const auto start = tree_.best_hint(toPoint3(p));
+      const Vec3 corner = toVec3(start.first);
+      walk.best = {static_cast<int>(start.second - triangles_.cbegin()), Vec3(1.0, 0.0, 0.0), corner,
+                   (corner - p).squaredNorm()};
+    }
+    tree_.traversal(toPoint3(p), walk);
     return walk.best;
   }
   double squaredDistance(const Vec3& p) const { return closest(p).squaredDistance; }
@@ -108,50 +114,20 @@ class TriangleTree {
   }
 
   // CGAL's traversal-traits concept: visit a node's children while their boxes are nearer than
-  // the best triangle so far, the nearer child first.
+  // the best triangle so far.
   struct Walk {
-    using Priority = double;
     Vec3 p;
     const std::vector<Triangle>& triangles;
-    Vec3 prefer;
     Closest best;
-    double bestAgreement = std::numeric_limits<double>::quiet_NaN();  // agreement(best), once a tie needs it
 
-    Walk(const Vec3& query, const Vec3& preferNormal, const std::vector<Triangle>& all)
-        : p(query), triangles(all), prefer(preferNormal) {}
-    // A tie (p nearest to an edge or a vertex that several triangles share) goes to the triangle
-    // whose unit normal agrees best with `prefer` when one is given, then to the lower index: the
-    // answer depends on the geometry only, not on the hint or the order of the walk.
+    Walk(const Vec3& query, const std::vector<Triangle>& all) : p(query), triangles(all) {}
     void visit(int index) {
       const Triangle& t = triangles[index];
       const Vec3 a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
       const Vec3 w = closestBarycentric(p, a, b, c);
       const Vec3 q = w[0] * a + w[1] * b + w[2] * c;
       const double d = (q - p).squaredNorm();
-      const double band = 1e-12 * best.squaredDistance;
-      if (best.triangle < 0 || d < best.squaredDistance - band) {
-        best = {index, w, q, d};
-        bestAgreement = std::numeric_limits<double>::quiet_NaN();
-        return;
-      }
-      if (!(d <= best.squaredDistance + band)) return;
-      if (prefer.isZero(0.0)) {
-        if (index < best.triangle) best = {index, w, q, d};
-        return;
-      }
-      if (std::isnan(bestAgreement)) bestAgreement = agreement(best.triangle);
-      const double g = agreement(index);
-      if (g > bestAgreement || (g == bestAgreement && index < best.triangle)) {
-        best = {index, w, q, d};
-        bestAgreement = g;
-      }
-    }
-    double agreement(int i) const {
-      const Triangle& t = triangles[i];
-      const Vec3 a = corner(t, 0);
-      const Vec3 n = (corner(t, 1) - a).cross(corner(t, 2) - a);
-      const double len = n.norm();
-      return len > 0.0 ? n.dot(prefer) / len : -2.0;
+      if (d < best.squaredDistance) best = {index, w, q, d};
     }
     double boxDistance(const CGAL::Bbox_3& box) const {
       double d = 0.0;
@@ -169,11 +145,6 @@ class TriangleTree {
     template <class Node>
     bool do_intersect(const Point3&, const Node& node) const {
       return boxDistance(node.bbox()) < best.squaredDistance;
-    }
-    template <class Node>
-    std::pair<bool, Priority> do_intersect_with_priority(const Point3&, const Node& node) const {
-      const double d = boxDistance(node.bbox());
-      return {d < best.squaredDistance, -d};
     }
   };
 
