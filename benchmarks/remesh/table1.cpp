@@ -5,7 +5,7 @@
 // output and whether it is a valid 2-manifold. docs/benchmarks.md records the latest tables.
 //
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1] [--rows bunny,igea,...]
-//          [--threads 0] [--samples 100000]
+//          [--threads 0] [--samples 100000] [--symmetrize 0]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -160,6 +160,7 @@ struct BenchOptions {
   int samples = 100000;
   std::string rows;  // comma-separated keys; empty = all
   int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
+  double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
 };
 
 void progress(const std::string& line) { std::cerr << "[table1] " << line << std::endl; }
@@ -241,6 +242,7 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.proxies = spec.proxies;
   remesh.partition.iterations = o.iterations;
   remesh.partition.convergence = 0.0;
+  remesh.meshing.fit.symmetryWeight = o.symmetrize;
   std::vector<double> growing, whole;
   try {
     for (int run = 0; run < o.runs; ++run) {
@@ -389,7 +391,9 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   s << machineDescription(o.threads, load);
   s << "- command: `" << command << "`\n";
   s << "- " << o.iterations << " Lloyd iterations on both sides, " << o.maxPlanes
-    << " detected plane(s) max, median of " << o.runs << " run(s); times in seconds\n\n";
+    << " detected plane(s) max, median of " << o.runs << " run(s); times in seconds";
+  if (o.symmetrize > 0.0) s << "; ours with the fit's symmetry term at weight " << o.symmetrize;
+  s << "\n\n";
 
   // Timing table.
   s << "| model | #triangles | #proxies | paper (tri / proxies) | paper s | ours: proxy growing s"
@@ -512,6 +516,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(100, 10000000));
   app.add_option("--rows", o.rows,
                  "comma-separated rows: bunny,igea,teapot,maxplanck,mask,nefertiti,sacrum (default all)");
+  app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
+      ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   app.add_option("--proxies", o.proxies,
                  "override the rows' proxy counts (ours K, CGAL K and 2K; 0 = Table 1's)")
       ->check(CLI::Range(0, 1000000));

@@ -77,6 +77,9 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--fit-iterations", m.fit.iterations,
                   "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
       ->check(CLI::Range(0, 100))->capture_default_str();
+  cmd->add_option("--symmetrize", m.fit.symmetryWeight,
+                  "weight of the fit's pull of the output towards its own mirror image in the first plane (0 = off)")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
   cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
 }
 

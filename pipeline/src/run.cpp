@@ -249,7 +249,10 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                                   {"mirror_groups", m.fit.mirrorGroups},
                                   {"halved_moves", m.fit.halvedMoves},
                                   {"objective_before", m.fit.objectiveBefore},
-                                  {"objective_after", m.fit.objectiveAfter}}},
+                                  {"objective_after", m.fit.objectiveAfter},
+                                  {"symmetry_weight", o.remeshOptions.meshing.fit.symmetryWeight},
+                                  {"symmetry_before", m.fit.symmetryBefore},
+                                  {"symmetry_after", m.fit.symmetryAfter}}},
                          {"fell_back_to_input", m.fellBackToInput},
                          {"valid", m.valid},
                          {"notes", m.notes}};

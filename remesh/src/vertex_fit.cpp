@@ -258,14 +258,31 @@ struct Target {
 struct Hints {
   std::vector<int> forward;
   std::vector<int> backward;
+  std::vector<int> mirrored;  // per output triangle: the output triangle nearest to its mirror image
 };
 
-double residuals(const Target& target, const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& faces,
-                 std::vector<Residual>& out, Hints& hints) {
+// The optional symmetry term: the output's quadrature points reflected in `plane`, pulled towards
+// the output itself where they land within `cutoff` (a length) of it.
+struct SymmetryTerm {
+  const Plane* plane = nullptr;
+  double weight = 0.0;
+  double cutoff = 0.0;
+};
+
+// The objective's parts: the mean squared two-sided distance and the symmetry term's.
+struct Objective {
+  double distance = 0.0;
+  double symmetry = 0.0;
+  double total(double weight) const { return distance + weight * symmetry; }
+};
+
+Objective residuals(const Target& target, const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& faces,
+                    const SymmetryTerm& symmetry, std::vector<Residual>& out, Hints& hints) {
   const IndexedMesh& surface = target.mesh;
   const Samples& input = target.samples;
   hints.forward.resize(input.points.size(), -1);
   hints.backward.resize(faces.size(), -1);
+  hints.mirrored.resize(faces.size(), -1);
   // Input -> output.
   const TriangleTree outputTree(x, faces);
   std::vector<Residual> forward(input.points.size());
@@ -307,18 +324,53 @@ double residuals(const Target& target, const std::vector<Vec3>& x, const std::ve
     for (const Residual& r : rs) sw += r.weight, s += r.weight * r.value * r.value;
     return sw > 0.0 ? s / sw : 0.0;
   };
-  const double objective = 0.5 * (meanSquare(forward) + meanSquare(backward));
-  // Both sides with unit total weight each, as the RMSD averages them.
-  auto normalise = [](std::vector<Residual>& rs) {
-    double sw = 0.0;
-    for (const Residual& r : rs) sw += r.weight;
-    if (sw > 0.0)
-      for (Residual& r : rs) r.weight /= sw;
+  // Output -> its mirror image: a quadrature point s reflected, R(s), against the output's nearest
+  // point q (held fixed for the step, as ICP does); the residual moves s's triangle.
+  std::vector<Residual> mirrored;
+  if (symmetry.plane && symmetry.weight > 0.0) {
+    const Plane& plane = *symmetry.plane;
+    mirrored.resize(backward.size());
+    std::vector<int> nearestMirror(backward.size(), -1);
+    parallelFor(backward.size(), [&](std::size_t i) {
+      const Residual& b = backward[i];
+      const auto& t = faces[b.face];
+      const Vec3 s = b.bary[0] * x[t[0]] + b.bary[1] * x[t[1]] + b.bary[2] * x[t[2]];
+      const Vec3 image = plane.reflectPoint(s);
+      const TriangleTree::Closest c = outputTree.closest(image, hints.mirrored[b.face]);
+      nearestMirror[i] = c.triangle;
+      Residual& r = mirrored[i];
+      r.face = b.face;
+      r.bary = b.bary;
+      if (!(c.squaredDistance <= symmetry.cutoff * symmetry.cutoff)) return;  // no partner here
+      const Vec3 n = unitNormal(x, faces[c.triangle]);
+      r.weight = b.weight;
+      r.value = n.dot(image - c.point);
+      r.direction = plane.reflectVector(n);  // d r / d s
+    }, 256);
+    for (std::size_t i = backward.size(); i-- > 0;) hints.mirrored[backward[i].face] = nearestMirror[i];
+  }
+  Objective objective;
+  objective.distance = 0.5 * (meanSquare(forward) + meanSquare(backward));
+  // The symmetry term per unit area of the output (points without a partner count as zero).
+  double totalWeight = 0.0, mirroredSquares = 0.0;
+  for (const Residual& r : backward) totalWeight += r.weight;
+  for (const Residual& r : mirrored) mirroredSquares += r.weight * r.value * r.value;
+  objective.symmetry = totalWeight > 0.0 ? mirroredSquares / totalWeight : 0.0;
+  // Both distance sides with unit total weight each, as the RMSD averages them; the symmetry
+  // term with weight / 2 over the output's area, so the squares sum to objective.total(weight).
+  auto divide = [](std::vector<Residual>& rs, double by, double times = 1.0) {
+    if (by > 0.0)
+      for (Residual& r : rs) r.weight = times * r.weight / by;
   };
-  normalise(forward);
-  normalise(backward);
+  double forwardWeight = 0.0;
+  for (const Residual& r : forward) forwardWeight += r.weight;
+  divide(forward, forwardWeight);
+  divide(backward, totalWeight);
+  divide(mirrored, totalWeight, 2.0 * symmetry.weight);
   out = std::move(forward);
   out.insert(out.end(), backward.begin(), backward.end());
+  for (const Residual& r : mirrored)
+    if (r.weight > 0.0) out.push_back(r);
   return objective;
 }
 
@@ -341,6 +393,8 @@ void VertexFitOptions::validate() const {
   if (!(damping > 0.0)) throw UsageError("vertex fit: damping must be > 0");
   if (!(mirrorTolerance >= 0.0)) throw UsageError("vertex fit: mirrorTolerance must be >= 0");
   if (maxHalvings < 0) throw UsageError("vertex fit: maxHalvings must be >= 0");
+  if (!(symmetryWeight >= 0.0)) throw UsageError("vertex fit: the symmetry weight must be >= 0");
+  if (!(symmetryCutoff > 0.0)) throw UsageError("vertex fit: the symmetry cutoff must be > 0");
 }
 
 struct VertexFitTarget::Data {
@@ -400,8 +454,13 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
   std::vector<Vec3> x = positions;
   std::vector<Residual> rs;
   Hints hints;
-  double objective = residuals(target, x, faces, rs, hints);
-  report.objectiveBefore = std::sqrt(objective) / diagonal;
+  SymmetryTerm symmetry;
+  if (options.symmetryWeight > 0.0 && !planes.empty())
+    symmetry = {&planes.front(), options.symmetryWeight, options.symmetryCutoff * diagonal};
+  Objective parts = residuals(target, x, faces, symmetry, rs, hints);
+  double objective = parts.total(symmetry.weight);
+  report.objectiveBefore = std::sqrt(parts.distance) / diagonal;
+  report.symmetryBefore = std::sqrt(parts.symmetry) / diagonal;
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int step = 0; step < options.iterations; ++step) {
@@ -495,17 +554,24 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
         break;
       }
     }
-    const double next = residuals(target, candidate, faces, rs, hints);
+    const Objective nextParts = residuals(target, candidate, faces, symmetry, rs, hints);
+    const double next = nextParts.total(symmetry.weight);
     if (!(next < objective)) break;
     const double gain = 1.0 - next / objective;
     x = std::move(candidate);
     objective = next;
+    parts = nextParts;
     ++report.steps;
     if (gain < 1e-3) break;
   }
-  report.objectiveAfter = std::sqrt(objective) / diagonal;
-  if (report.steps > 0) positions = std::move(x);
-  else report.objectiveAfter = report.objectiveBefore;
+  report.objectiveAfter = std::sqrt(parts.distance) / diagonal;
+  report.symmetryAfter = std::sqrt(parts.symmetry) / diagonal;
+  if (report.steps > 0) {
+    positions = std::move(x);
+  } else {
+    report.objectiveAfter = report.objectiveBefore;
+    report.symmetryAfter = report.symmetryBefore;
+  }
   return report;
 }
 

@@ -79,6 +79,7 @@ TEST_F(Cli, HelpVersionAndUsageErrors) {
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --chord-error 0").code, 2);
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --max-deviation -1").code, 2);
   EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --fit-iterations -1").code, 2);
+  EXPECT_EQ(run("remesh " + path("m.obj") + " -o " + path("o.ply") + " --symmetrize -1").code, 2);
   EXPECT_EQ(run("detect " + path("m.obj") + " -o " + path("p.json") + " --grid 4").code, 2);
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.ply") + " --plane 1,0,0").code, 2);
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.stl")).code, 2);
@@ -176,6 +177,17 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_GT(on["meshing"]["fit"]["steps"].get<int>(), 0);
   EXPECT_LT(on["meshing"]["fit"]["objective_after"].get<double>(), on["meshing"]["fit"]["objective_before"].get<double>());
   EXPECT_LT(on["evaluate"]["rmsd"].get<double>(), off["evaluate"]["rmsd"].get<double>());
+  EXPECT_EQ(on["meshing"]["fit"]["symmetry_weight"].get<double>(), 0.0);
+  // --symmetrize reaches the fit: its symmetry term drops.
+  const std::string symmetrizeReport = path("symmetrize.json");
+  const Outcome c = run("--quiet run " + path("mask.ply") + " -o " + path("symmetrize.obj") +
+                        " --proxies 20 --iterations 10 --symmetrize 2 --report " + symmetrizeReport);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const auto symmetrized = nlohmann::json::parse(slurp(symmetrizeReport))["meshing"]["fit"];
+  EXPECT_EQ(symmetrized["symmetry_weight"].get<double>(), 2.0);
+  EXPECT_GT(symmetrized["steps"].get<int>(), 0);
+  EXPECT_GT(symmetrized["symmetry_before"].get<double>(), 0.0);
+  EXPECT_LT(symmetrized["symmetry_after"].get<double>(), symmetrized["symmetry_before"].get<double>());
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an

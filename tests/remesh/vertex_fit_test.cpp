@@ -1,6 +1,7 @@
 // The vertex fit (vertex_fit.h): it lowers the two-sided distance, keeps mirror images and
 // on-plane vertices exact (also when the input is not symmetric), follows rigid motions, honours
-// the caller's veto, and inside remeshSurface lowers the RMSD of a valid, exactly symmetric output.
+// the caller's veto, trades distance for symmetry with its symmetry term, and inside
+// remeshSurface lowers the RMSD of a valid, exactly symmetric output.
 #include "meshing_checks.h"
 #include "shapes.h"
 #include "symmetry_shapes.h"
@@ -123,10 +124,44 @@ TEST(VertexFit, TheCallersVetoKeepsAVertexAndItsMirror) {
   EXPECT_GE(moved, static_cast<int>(start.size()) - 2);
 }
 
+// The symmetry term on an asymmetric input (its x > 0 half bulges by 2 %) and an output without mirror
+// pairs (a turned coarse sphere): the fit with it makes the output more symmetric about x = 0
+// than the fit without it, at some distance to the input; weight 0 is the plain fit.
+TEST(VertexFit, TheSymmetryTermTradesDistanceForSymmetry) {
+  IndexedMesh fine = icosphere(4);
+  for (Vec3& p : fine.positions)
+    if (p.x() > 0.0) p *= 1.0 + 0.02 * p.x();
+  IndexedMesh start = icosphere(2);
+  const Mat3 turn = Eigen::AngleAxisd(0.3, Vec3(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  for (Vec3& p : start.positions) p = turn * p;
+  ASSERT_EQ(mirrorOf(start.positions, kPlaneX, 1e-6)[0], -1);
+  IndexedMesh plain = start, zero = start, symmetric = start;
+  VertexFitOptions options;
+  options.iterations = 5;
+  const VertexFitReport a = fitVertexPositions(fine, {kPlaneX}, plain.triangles, plain.positions, options);
+  options.symmetryWeight = 0.0;
+  fitVertexPositions(fine, {kPlaneX}, zero.triangles, zero.positions, options);
+  options.symmetryWeight = 1.0;
+  const VertexFitReport b = fitVertexPositions(fine, {kPlaneX}, symmetric.triangles, symmetric.positions, options);
+  EXPECT_EQ(zero.positions, plain.positions);
+  EXPECT_EQ(a.symmetryBefore, 0.0);
+  EXPECT_EQ(a.symmetryAfter, 0.0);
+  EXPECT_GT(b.steps, 0);
+  const double plainSymmetry = symmetryError(plain, kPlaneX, 20000, 1);
+  const double symmetricSymmetry = symmetryError(symmetric, kPlaneX, 20000, 1);
+  // Measured: symmetry error 3.5e-3 -> 1.4e-3, RMSD 8.8e-4 -> 1.4e-3 (the start: 5.0e-3).
+  EXPECT_GT(b.symmetryBefore, 0.0);
+  EXPECT_GT(b.symmetryAfter, 0.0);
+  EXPECT_LT(symmetricSymmetry, 0.5 * plainSymmetry);
+  EXPECT_GT(rmsd(fine, symmetric), rmsd(fine, plain));
+  EXPECT_LT(rmsd(fine, symmetric), rmsd(fine, start));
+}
+
 TEST(VertexFit, RejectsBadOptions) {
   IndexedMesh coarse = icosphere(0);
   for (auto set : {+[](VertexFitOptions& o) { o.iterations = -1; }, +[](VertexFitOptions& o) { o.damping = 0.0; },
-                   +[](VertexFitOptions& o) { o.mirrorTolerance = -1.0; }, +[](VertexFitOptions& o) { o.maxHalvings = -1; }}) {
+                   +[](VertexFitOptions& o) { o.mirrorTolerance = -1.0; }, +[](VertexFitOptions& o) { o.maxHalvings = -1; },
+                   +[](VertexFitOptions& o) { o.symmetryWeight = -1.0; }, +[](VertexFitOptions& o) { o.symmetryCutoff = 0.0; }}) {
     VertexFitOptions options;
     set(options);
     EXPECT_THROW(fitVertexPositions(coarse, {}, coarse.triangles, coarse.positions, options), UsageError);

@@ -8,7 +8,10 @@
 // them shares one displacement mapped by the reflections, restricted to the subspace every
 // reflection cycle of the group leaves fixed. A step that would break the output (the caller's
 // check, or a face turning by more than 80 degrees) is halved for the groups of the offending
-// vertices, down to no move at all.
+// vertices, down to no move at all. An optional symmetry term (symmetryWeight) also pulls the
+// output towards its own mirror image in the first plane, where the image lands near it: the
+// vertices outside mirror groups (patches without a mirror partner) then trade distance to an
+// asymmetric input for symmetry.
 #pragma once
 
 #include "symremesh/core/plane.h"
@@ -32,6 +35,11 @@ struct VertexFitOptions {
                                   // (or their own) are kept mirrored; 0 = none is
   int maxHalvings = 6;       // per step and group: halvings of a move that breaks the output
                              // before the group stays where it is
+  double symmetryWeight = 0.0;  // weight of the symmetry term against the distance (0 = none):
+                                // the output's points reflected in the first plane, pulled to
+                                // the output where they land near it
+  double symmetryCutoff = 0.01;  // x the diagonal: a reflected point farther from the output has
+                                 // no partner there (partial symmetry) and is left out
 
   void validate() const;     // throws UsageError
 };
@@ -42,6 +50,9 @@ struct VertexFitReport {
   int halvedMoves = 0;          // group moves halved because they broke the output
   double objectiveBefore = 0.0; // RMS two-sided point-to-surface distance, x diagonal
   double objectiveAfter = 0.0;
+  double symmetryBefore = 0.0;  // RMS distance of the reflected output to itself (points that
+  double symmetryAfter = 0.0;   // land within the cutoff; the others count 0), x diagonal;
+                                // 0 without the symmetry term
 };
 
 // Returns the vertices (indices into `positions`) of the faces a candidate position set breaks.
