@@ -8,10 +8,8 @@
 #include "symremesh/core/surface_mesh.h"
 
 #include "symremesh/core/parallel.h"
+#include "symremesh/core/triangle_tree.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
@@ -280,18 +278,12 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   // Phase 6: lost features, once everything else holds: per patch, the mesh vertex farthest from
   // the output if it lies beyond maxDeviation x the diagonal (an ear cut off at its base).
   if (maxDeviation > 0.0 && nf > 0 && check.valid() && badPatches.empty()) {
-    std::vector<Kernel::Triangle_3> triangles;
-    triangles.reserve(nf);
-    for (const auto& t : dual.faces) {
-      triangles.emplace_back(toPoint3(points.points[t[0]].position), toPoint3(points.points[t[1]].position),
-                             toPoint3(points.points[t[2]].position));
-    }
-    using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Kernel::Triangle_3>::const_iterator>;
-    CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(triangles.cbegin(), triangles.cend());
-    tree.accelerate_distance_queries();
+    std::vector<Vec3> positions(points.size());
+    for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
+    const TriangleTree tree(positions, dual.faces);
     std::vector<double> distance(mesh.numVertices(), 0.0);
     parallelFor(mesh.numVertices(), [&](std::size_t v) {
-      distance[v] = std::sqrt(tree.squared_distance(toPoint3(mesh.positions[v])));
+      distance[v] = std::sqrt(tree.squaredDistance(mesh.positions[v]));
     }, /*grain=*/512);
     const double limit = maxDeviation * mesh.diagonal;
     std::vector<int> farthest(mesh.patches.size(), -1);
