@@ -1,8 +1,9 @@
 // Nearest-mirror-face maps (paper §3.2): when face Δ joins patch (P, T), the faces nearest to its
 // mirror images are pushed for P's other transforms. The map is precomputed once: reflect every
 // face centroid, find the closest point of the surface with the core's triangle tree (a CGAL AABB
-// tree; its queries are const and thread-safe), keep that triangle. The same query yields the per-face support of user-typed planes, which come
-// without one (§4.2 segments the mesh by the planes' support).
+// tree; its queries are const and thread-safe), keep that triangle. The same query yields the
+// per-face support of user-typed planes, which come without one (§4.2 segments the mesh by the
+// planes' support).
 #include "symremesh/remesh/mirror_map.h"
 
 #include "symremesh/core/errors.h"
@@ -32,27 +33,12 @@ MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
   maps.support.assign(planes.size(), std::vector<float>(n, 0.0f));
   if (planes.empty() || n == 0) return maps;
 
-  // Phase 1: the tree over all faces, triangle i = face faceIndex[i].
-  std::vector<Vec3> positions(mesh.number_of_vertices());
-  std::vector<int> vertexIndex(mesh.num_vertices(), -1);
-  int nv = 0;
-  for (auto v : mesh.vertices()) {
-    vertexIndex[v.idx()] = nv;
-    positions[nv++] = toVec3(mesh.point(v));
-  }
-  std::vector<std::array<int, 3>> triangles;
+  // Phase 1: the tree over all faces (toIndexedMesh keeps the faces' order: triangle i is the
+  // i-th face, faceIndex[i] its index).
   std::vector<int> faceIndex;
-  triangles.reserve(mesh.number_of_faces());
   faceIndex.reserve(mesh.number_of_faces());
-  for (auto f : mesh.faces()) {
-    std::array<int, 3> t{};
-    int k = 0;
-    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      if (k < 3) t[k++] = vertexIndex[v.idx()];
-    triangles.push_back(t);
-    faceIndex.push_back(static_cast<int>(f.idx()));
-  }
-  const TriangleTree tree(positions, triangles);
+  for (auto f : mesh.faces()) faceIndex.push_back(static_cast<int>(f.idx()));
+  const TriangleTree tree(toIndexedMesh(mesh));
 
   // Phase 2: per plane and face, the closest surface point to the reflected centroid.
   const double scale = faces.diagonal > 0.0 ? faces.diagonal : 1.0;
