@@ -258,6 +258,8 @@ struct Target {
 struct Hints {
   std::vector<int> forward;
   std::vector<int> backward;
+  std::vector<int> backwardStart;  // per output triangle: where its points start (faces + 1)
+  std::vector<int> backwardPoint;  // per quadrature point
   std::vector<int> mirrored;  // per output triangle: the output triangle nearest to its mirror image
 };
 
@@ -300,11 +302,27 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
   const std::size_t count = std::min(kMaxSamplesPerSide, std::max(input.points.size(), 4 * faces.size()));
   std::vector<Residual> backward = outputQuadrature(x, faces, count);
   std::vector<int> nearest(backward.size());
+  // Per point, the previous answer for the same point when its face kept its point count, else
+  // the previous answer for the face's first point.
+  std::vector<int> pointHint(backward.size(), -1);
+  {
+    std::vector<int> firstPoint(faces.size() + 1, 0);
+    for (const Residual& r : backward) ++firstPoint[r.face + 1];
+    for (std::size_t f = 0; f < faces.size(); ++f) firstPoint[f + 1] += firstPoint[f];
+    const bool same = hints.backwardStart.size() == firstPoint.size();
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const int begin = firstPoint[f], end = firstPoint[f + 1];
+      const bool kept = same && hints.backwardStart[f + 1] - hints.backwardStart[f] == end - begin;
+      for (int i = begin; i < end; ++i)
+        pointHint[i] = kept ? hints.backwardPoint[hints.backwardStart[f] + (i - begin)] : hints.backward[f];
+    }
+    hints.backwardStart = std::move(firstPoint);
+  }
   parallelFor(backward.size(), [&](std::size_t i) {
     Residual& r = backward[i];
     const auto& t = faces[r.face];
     const Vec3 s = r.bary[0] * x[t[0]] + r.bary[1] * x[t[1]] + r.bary[2] * x[t[2]];
-    const TriangleTree::Closest c = target.tree.closest(s, hints.backward[r.face]);
+    const TriangleTree::Closest c = target.tree.closest(s, pointHint[i]);
     nearest[i] = c.triangle;
     const Vec3& b = c.barycentric;
     const auto& u = surface.triangles[c.triangle];
@@ -319,6 +337,7 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     r.value = n.dot(s - c.point);
   }, 256);
   for (std::size_t i = backward.size(); i-- > 0;) hints.backward[backward[i].face] = nearest[i];
+  hints.backwardPoint = nearest;
   auto meanSquare = [](const std::vector<Residual>& rs) {
     double sw = 0.0, s = 0.0;
     for (const Residual& r : rs) sw += r.weight, s += r.weight * r.value * r.value;
@@ -463,6 +482,8 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
   report.symmetryBefore = std::sqrt(parts.symmetry) / diagonal;
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  Eigen::SparseMatrix<double> reduced;
+  std::vector<int> slots;  // per contribution, its index among reduced's values
   for (int step = 0; step < options.iterations; ++step) {
     // Per-face 9 x 9 blocks of the normal equations, accumulated face by face.
     std::vector<int> faceStart(faces.size() + 1, 0);
@@ -495,31 +516,54 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
     for (const Mat9& h : blocks) trace += h.trace();
     // Pull back to the start: damping x the mean diagonal, on |x + δ - x0|^2.
     const double lambda = options.damping * trace / (3.0 * n);
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(81 * faces.size() + 9 * n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
-    auto add = [&](int a, int b, const Mat3& block) {
-      const Mat3 m = vertexMap[a].transpose() * block * vertexMap[b];
-      for (int i = 0; i < vertexFree[a]; ++i)
-        for (int j = 0; j < vertexFree[b]; ++j) entries.emplace_back(vertexColumn[a] + i, vertexColumn[b] + j, m(i, j));
-    };
-    auto addGradient = [&](int v, const Vec3& gv) {
-      const Vec3 r = vertexMap[v].transpose() * gv;
-      for (int i = 0; i < vertexFree[v]; ++i) rhs[vertexColumn[v] + i] -= r[i];
-    };
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      const auto& t = faces[f];
-      for (int a = 0; a < 3; ++a) {
-        addGradient(t[a], gradients[f].segment<3>(3 * a));
-        for (int b = 0; b < 3; ++b) add(t[a], t[b], blocks[f].block<3, 3>(3 * a, 3 * b));
+    // Every contribution (row >= col: the solver reads the lower triangle), in a fixed order.
+    auto contributions = [&](auto&& emit) {
+      auto add = [&](int a, int b, const Mat3& block) {
+        const Mat3 m = vertexMap[a].transpose() * block * vertexMap[b];
+        for (int i = 0; i < vertexFree[a]; ++i)
+          for (int j = 0; j < vertexFree[b]; ++j) {
+            const int row = vertexColumn[a] + i, col = vertexColumn[b] + j;
+            if (row >= col) emit(row, col, m(i, j));
+          }
+      };
+      for (std::size_t f = 0; f < faces.size(); ++f) {
+        const auto& t = faces[f];
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) add(t[a], t[b], blocks[f].block<3, 3>(3 * a, 3 * b));
       }
-    }
+      for (int v = 0; v < n; ++v) add(v, v, lambda * Mat3::Identity());
+    };
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      for (int a = 0; a < 3; ++a) {
+        const int v = faces[f][a];
+        const Vec3 r = vertexMap[v].transpose() * gradients[f].segment<3>(3 * a);
+        for (int i = 0; i < vertexFree[v]; ++i) rhs[vertexColumn[v] + i] -= r[i];
+      }
     for (int v = 0; v < n; ++v) {
-      add(v, v, lambda * Mat3::Identity());
-      addGradient(v, lambda * (x[v] - start[v]));
+      const Vec3 r = vertexMap[v].transpose() * (lambda * (x[v] - start[v]));
+      for (int i = 0; i < vertexFree[v]; ++i) rhs[vertexColumn[v] + i] -= r[i];
     }
-    Eigen::SparseMatrix<double> reduced(unknowns, unknowns);
-    reduced.setFromTriplets(entries.begin(), entries.end());
+    // The pattern is the same at every step: built and analysed once, with each contribution's
+    // slot among the stored values.
+    if (step == 0) {
+      std::vector<Eigen::Triplet<double>> entries;
+      entries.reserve(45 * faces.size() + 6 * n);
+      contributions([&](int row, int col, double) { entries.emplace_back(row, col, 0.0); });
+      reduced.resize(unknowns, unknowns);
+      reduced.setFromTriplets(entries.begin(), entries.end());
+      slots.reserve(entries.size());
+      const int* outer = reduced.outerIndexPtr();
+      const int* inner = reduced.innerIndexPtr();
+      for (const auto& e : entries)
+        slots.push_back(static_cast<int>(std::lower_bound(inner + outer[e.col()], inner + outer[e.col() + 1], e.row()) - inner));
+    }
+    std::fill(reduced.valuePtr(), reduced.valuePtr() + reduced.nonZeros(), 0.0);
+    {
+      double* values = reduced.valuePtr();
+      std::size_t k = 0;
+      contributions([&](int, int, double value) { values[slots[k++]] += value; });
+    }
     if (step == 0) solver.analyzePattern(reduced);
     solver.factorize(reduced);
     if (solver.info() != Eigen::Success) break;
