@@ -21,6 +21,7 @@ option(SYMREMESH_WERROR "Treat warnings as errors" OFF)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+include(CGAL_TBB_support)  # CGAL::TBB_support: CGAL_LINKED_WITH_TBB, for PMP's parallel self-intersection test
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -14,6 +14,7 @@ set(SYMREMESH_MESHING_SOURCES
   src/chords.cpp
   src/triangulate.cpp
   src/edge_flips.cpp
+  src/face_intersections.cpp
   src/mesh_validity.cpp
   src/vertex_fit.cpp
   src/meshing.cpp

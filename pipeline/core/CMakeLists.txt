@@ -8,5 +8,5 @@ add_library(symremesh_core
 add_library(symremesh::core ALIAS symremesh_core)
 target_include_directories(symremesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(symremesh_core
-  PUBLIC Eigen3::Eigen CGAL::CGAL
+  PUBLIC Eigen3::Eigen CGAL::CGAL CGAL::TBB_support
   PRIVATE TBB::tbb symremesh_flags)

@@ -157,7 +157,7 @@ MeshStats meshStats(const IndexedMesh& mesh, bool testSelfIntersections) {
   if (testSelfIntersections && s.oriented && s.degenerateFaces == 0) {
     try {
       const SurfaceMesh sm = toSurfaceMesh(mesh);
-      s.selfIntersecting = CGAL::Polygon_mesh_processing::does_self_intersect(sm);
+      s.selfIntersecting = CGAL::Polygon_mesh_processing::does_self_intersect<CGAL::Parallel_if_available_tag>(sm);
     } catch (const ProcessingError&) {
       // Not representable as a Surface_mesh: leave unknown.
     }

@@ -9,6 +9,7 @@
 
 #include "symremesh/core/parallel.h"
 #include "symremesh/core/triangle_tree.h"
+#include "symremesh/remesh/face_intersections.h"
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
@@ -52,25 +53,11 @@ std::vector<int> degenerateFaces(const MeshPoints& points, const DualMesh& dual,
   return out;
 }
 
-// Pairs of intersecting faces (CGAL PMP), or nothing when the half-edge structure refuses the
-// faces (not a manifold).
-std::optional<std::vector<std::pair<int, int>>> intersectingFaces(const MeshPoints& points, const DualMesh& dual) {
-  std::vector<char> used(points.size(), 0);
-  for (const auto& t : dual.faces)
-    for (int v : t) used[v] = 1;
-  SurfaceMesh out;
-  std::vector<SurfaceMesh::Vertex_index> vertexOf(points.size());
-  for (int p = 0; p < points.size(); ++p) {
-    if (used[p]) vertexOf[p] = out.add_vertex(toPoint3(points.points[p].position));
-  }
-  for (const auto& t : dual.faces) out.add_face(vertexOf[t[0]], vertexOf[t[1]], vertexOf[t[2]]);
-  if (out.number_of_faces() != dual.faces.size()) return std::nullopt;
-  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
-  CGAL::Polygon_mesh_processing::self_intersections(out, std::back_inserter(pairs));
-  std::vector<std::pair<int, int>> result;
-  result.reserve(pairs.size());
-  for (const auto& [f, g] : pairs) result.emplace_back(static_cast<int>(f.idx()), static_cast<int>(g.idx()));
-  return result;
+// Pairs of intersecting faces (face_intersections.h: PMP's rules).
+std::vector<std::pair<int, int>> intersectingFaces(const MeshPoints& points, const DualMesh& dual) {
+  std::vector<Vec3> positions(points.size());
+  for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
+  return intersectingTriangles(positions, dual.faces);
 }
 
 }  // namespace
@@ -258,10 +245,11 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   if (selfIntersections && check.nonManifoldEdges == 0 && check.nonManifoldVertices == 0 &&
       check.degenerateFaces == 0 &&
       check.wrongBorderEdges == 0) {
-    if (const auto pairs = intersectingFaces(points, dual)) {
-      check.selfIntersections = static_cast<int>(pairs->size());
+    {
+      const auto pairs = intersectingFaces(points, dual);
+      check.selfIntersections = static_cast<int>(pairs.size());
       std::set<int> crossing;
-      for (const auto& [f, g] : *pairs) {
+      for (const auto& [f, g] : pairs) {
         badFace[f] = badFace[g] = 1;
         check.intersectingFaces.push_back(dual.faceSource[f]);
         check.intersectingFaces.push_back(dual.faceSource[g]);
@@ -269,9 +257,6 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
         for (int v : dual.faces[g]) crossing.insert(v);
       }
       check.intersectingPoints.assign(crossing.begin(), crossing.end());
-    } else {
-      check.nonManifoldEdges += 1;  // refused by the half-edge structure
-      std::fill(badFace.begin(), badFace.end(), 1);
     }
   }
 
@@ -310,26 +295,23 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
 }
 
 std::vector<int> geometricDefectPoints(const MeshPoints& points, const DualMesh& dual, double diagonal,
-                                       bool selfIntersections) {
+                                       IncrementalIntersections* intersections) {
   std::set<int> bad;
   const std::vector<int> degenerate = degenerateFaces(points, dual, diagonal);
   for (int f : degenerate) bad.insert(dual.faces[f].begin(), dual.faces[f].end());
-  if (selfIntersections && degenerate.empty()) {
-    const auto pairs = intersectingFaces(points, dual);
-    if (!pairs) {  // cannot happen for moves of a valid mesh's points; blame every point
-      for (const auto& t : dual.faces) bad.insert(t.begin(), t.end());
-    } else {
-      for (const auto& [f, g] : *pairs) {
-        bad.insert(dual.faces[f].begin(), dual.faces[f].end());
-        bad.insert(dual.faces[g].begin(), dual.faces[g].end());
-      }
+  if (intersections && degenerate.empty()) {
+    std::vector<Vec3> positions(points.size());
+    for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
+    for (const auto& [f, g] : intersections->update(positions)) {
+      bad.insert(dual.faces[f].begin(), dual.faces[f].end());
+      bad.insert(dual.faces[g].begin(), dual.faces[g].end());
     }
   }
   return {bad.begin(), bad.end()};
 }
 
 bool selfIntersects(const SurfaceMesh& mesh) {
-  return CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
+  return CGAL::Polygon_mesh_processing::does_self_intersect<CGAL::Parallel_if_available_tag>(mesh);
 }
 
 int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, DualMesh& dual) {

@@ -165,10 +165,12 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
     const std::unique_ptr<VertexFitTarget> surface = fitTarget.get();
     MeshPoints trial = points;
-    // Moves keep the connectivity, so only the geometric checks can fail.
+    // Moves keep the connectivity, so only the geometric checks can fail; a retry moves a few
+    // groups back, so the intersection test re-tests only their faces.
+    IncrementalIntersections intersections(dual.faces);
     const BrokenVertices broken = [&](const std::vector<Vec3>& candidate) {
       for (int p = 0; p < trial.size(); ++p) trial.points[p].position = candidate[p];
-      return geometricDefectPoints(trial, dual, mesh.diagonal, checkIntersections);
+      return geometricDefectPoints(trial, dual, mesh.diagonal, checkIntersections ? &intersections : nullptr);
     };
     report.fit = fitVertexPositions(*surface, mesh.planes, dual.faces, positions, options.fit, broken);
     for (int p = 0; p < points.size(); ++p) points.points[p].position = positions[p];

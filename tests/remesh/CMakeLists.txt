@@ -20,4 +20,5 @@ symremesh_add_test(remesh_meshing_tests
     triangulate_test.cpp
     meshing_test.cpp
     vertex_fit_test.cpp
+    face_intersections_test.cpp
   LIBS symremesh_remesh symremesh_pipeline)

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "symremesh/remesh/triangulate.h"
+#include "symremesh/remesh/face_intersections.h"
 
 #include <string>
 #include <vector>
@@ -51,10 +52,11 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
                             const DualMesh& dual, bool selfIntersections = true, double maxDeviation = 0.0);
 
 // The geometric half of checkDualMesh, for moves of the points of a mesh whose connectivity is
-// valid: the points of degenerate faces and (when `selfIntersections` and none is degenerate) of
-// intersecting faces, sorted.
+// valid: the points of degenerate faces and (when `intersections` is given and none is degenerate)
+// of intersecting faces, sorted. `intersections` holds dual.faces and re-tests only the faces whose
+// points moved since its previous call.
 std::vector<int> geometricDefectPoints(const MeshPoints& points, const DualMesh& dual, double diagonal,
-                                       bool selfIntersections);
+                                       IncrementalIntersections* intersections);
 
 // Collapses the shortest edge of every degenerate face where the link condition allows it (the
 // point of higher rank merges into the other, so mirrored faces collapse alike); returns the
