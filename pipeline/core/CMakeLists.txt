@@ -4,6 +4,7 @@ add_library(symremesh_core
   src/plane.cpp
   src/parallel.cpp
   src/surface_mesh.cpp
+  src/morton.cpp
 )
 add_library(symremesh::core ALIAS symremesh_core)
 target_include_directories(symremesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,7 @@
 #include "symremesh/remesh/vertex_fit.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/core/morton.h"
 #include "symremesh/core/parallel.h"
 #include "symremesh/core/triangle_tree.h"
 
@@ -282,21 +283,36 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
                     const SymmetryTerm& symmetry, std::vector<Residual>& out, Hints& hints) {
   const IndexedMesh& surface = target.mesh;
   const Samples& input = target.samples;
+  const bool first = hints.forward.empty();
   hints.forward.resize(input.points.size(), -1);
   hints.backward.resize(faces.size(), -1);
   hints.mirrored.resize(faces.size(), -1);
+  // Queries i = 0 ... n-1 with their hints; without any (the first evaluation), along a Morton
+  // curve of the points, each from its predecessor's answer.
+  auto queryAll = [](const std::vector<Vec3>& points, const std::vector<int>& hint, auto&& query) {
+    if (!hint.empty()) {
+      parallelFor(points.size(), [&](std::size_t i) { query(i, hint[i]); }, 256);
+      return;
+    }
+    const std::vector<int> order = mortonOrder(points);
+    parallelForChunks(points.size(), 256, [&](std::size_t begin, std::size_t end) {
+      int previous = -1;
+      for (std::size_t k = begin; k < end; ++k) previous = query(order[k], previous);
+    });
+  };
   // Input -> output.
   const TriangleTree outputTree(x, faces);
   std::vector<Residual> forward(input.points.size());
-  parallelFor(input.points.size(), [&](std::size_t i) {
+  queryAll(input.points, first ? std::vector<int>{} : hints.forward, [&](std::size_t i, int hint) {
     const Vec3& p = input.points[i];
-    const TriangleTree::Closest c = outputTree.closest(p, hints.forward[i]);
+    const TriangleTree::Closest c = outputTree.closest(p, hint);
     hints.forward[i] = c.triangle;
     const Vec3 d = c.point - p;
     const double len = d.norm();
     const Vec3 dir = len > 1e-300 ? Vec3(d / len) : unitNormal(x, faces[c.triangle]);
     forward[i] = {input.weights[i], dir.dot(d), dir, c.triangle, c.barycentric};
-  }, 256);
+    return c.triangle;
+  });
   // Output -> input.
   // As many points as on the input side, 4 per face at least.
   const std::size_t count = std::min(kMaxSamplesPerSide, std::max(input.points.size(), 4 * faces.size()));
@@ -318,11 +334,16 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     }
     hints.backwardStart = std::move(firstPoint);
   }
-  parallelFor(backward.size(), [&](std::size_t i) {
-    Residual& r = backward[i];
+  std::vector<Vec3> quadraturePoints(backward.size());
+  for (std::size_t i = 0; i < backward.size(); ++i) {
+    const Residual& r = backward[i];
     const auto& t = faces[r.face];
-    const Vec3 s = r.bary[0] * x[t[0]] + r.bary[1] * x[t[1]] + r.bary[2] * x[t[2]];
-    const TriangleTree::Closest c = target.tree.closest(s, pointHint[i]);
+    quadraturePoints[i] = r.bary[0] * x[t[0]] + r.bary[1] * x[t[1]] + r.bary[2] * x[t[2]];
+  }
+  queryAll(quadraturePoints, first ? std::vector<int>{} : pointHint, [&](std::size_t i, int hint) {
+    Residual& r = backward[i];
+    const Vec3& s = quadraturePoints[i];
+    const TriangleTree::Closest c = target.tree.closest(s, hint);
     nearest[i] = c.triangle;
     const Vec3& b = c.barycentric;
     const auto& u = surface.triangles[c.triangle];
@@ -335,7 +356,8 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     }
     r.direction = n;
     r.value = n.dot(s - c.point);
-  }, 256);
+    return c.triangle;
+  });
   for (std::size_t i = backward.size(); i-- > 0;) hints.backward[backward[i].face] = nearest[i];
   hints.backwardPoint = nearest;
   auto meanSquare = [](const std::vector<Residual>& rs) {

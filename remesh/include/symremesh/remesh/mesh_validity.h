@@ -3,11 +3,11 @@
 // self-intersections). The checks: every directed edge once, every undirected edge in at most two
 // faces, one fan per vertex, border edges exactly on the mesh borders' chords, per component one
 // piece with the input's Euler characteristic, no face of height below kDegenerateHeight x diagonal,
-// no intersecting faces (CGAL PMP), no fold (a triangle two patches both produced), and, once all
-// that holds, no mesh vertex farther than maxDeviation from the output (a lost feature). The
-// repair adds points where the dual broke — a point inside each side of a fold, at the vertex of a
-// lost feature, at the mesh face behind an intersecting triangle, interior points
-// at the farthest vertex of the broken cells, chord points on long chord pieces, mirrored when the
+// no intersecting faces (CGAL PMP's rules, face_intersections.h), no fold (a triangle two patches
+// both produced), and, once all that holds, no mesh vertex farther than maxDeviation from the
+// output (a lost feature). The repair adds points where the dual broke — a point inside each side
+// of a fold, at the vertex of a lost feature, at the mesh face behind an intersecting triangle,
+// interior points at the farthest vertex of the broken cells, chord points on long chord pieces, mirrored when the
 // patch has a mirror — so the broken proxy is re-triangulated finer; a proxy that keeps breaking
 // falls back to all of its vertices (its original triangles).
 #pragma once

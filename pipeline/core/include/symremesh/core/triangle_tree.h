@@ -89,6 +89,7 @@ class TriangleTree {
     if (triangles_.empty()) return walk.best;
     if (hint >= 0 && hint < static_cast<int>(triangles_.size())) {
       walk.visit(hint);
+      walk.visited = hint;  // the walk need not measure it again
     } else {
       const auto start = tree_.best_hint(toPoint3(p));
       const Vec3 corner = toVec3(start.first);
@@ -119,6 +120,7 @@ class TriangleTree {
     Vec3 p;
     const std::vector<Triangle>& triangles;
     Closest best;
+    int visited = -1;  // the hint, measured before the walk
 
     Walk(const Vec3& query, const std::vector<Triangle>& all) : p(query), triangles(all) {}
     void visit(int index) {
@@ -140,7 +142,8 @@ class TriangleTree {
     }
     bool go_further() const { return true; }
     void intersection(const Point3&, const Primitive& primitive) {
-      visit(static_cast<int>(primitive.id() - triangles.cbegin()));
+      const int index = static_cast<int>(primitive.id() - triangles.cbegin());
+      if (index != visited) visit(index);
     }
     template <class Node>
     bool do_intersect(const Point3&, const Node& node) const {
