@@ -18,7 +18,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -245,19 +244,17 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
   if (selfIntersections && check.nonManifoldEdges == 0 && check.nonManifoldVertices == 0 &&
       check.degenerateFaces == 0 &&
       check.wrongBorderEdges == 0) {
-    {
-      const auto pairs = intersectingFaces(points, dual);
-      check.selfIntersections = static_cast<int>(pairs.size());
-      std::set<int> crossing;
-      for (const auto& [f, g] : pairs) {
-        badFace[f] = badFace[g] = 1;
-        check.intersectingFaces.push_back(dual.faceSource[f]);
-        check.intersectingFaces.push_back(dual.faceSource[g]);
-        for (int v : dual.faces[f]) crossing.insert(v);
-        for (int v : dual.faces[g]) crossing.insert(v);
-      }
-      check.intersectingPoints.assign(crossing.begin(), crossing.end());
+    const auto pairs = intersectingFaces(points, dual);
+    check.selfIntersections = static_cast<int>(pairs.size());
+    std::set<int> crossing;
+    for (const auto& [f, g] : pairs) {
+      badFace[f] = badFace[g] = 1;
+      check.intersectingFaces.push_back(dual.faceSource[f]);
+      check.intersectingFaces.push_back(dual.faceSource[g]);
+      for (int v : dual.faces[f]) crossing.insert(v);
+      for (int v : dual.faces[g]) crossing.insert(v);
     }
+    check.intersectingPoints.assign(crossing.begin(), crossing.end());
   }
 
   // Phase 6: lost features, once everything else holds: per patch, the mesh vertex farthest from
