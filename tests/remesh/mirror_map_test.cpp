@@ -5,6 +5,7 @@
 #include "shapes.h"
 #include "symremesh/core/errors.h"
 #include "symremesh/core/parallel.h"
+#include "symremesh/core/triangle_tree.h"
 
 #include <gtest/gtest.h>
 
@@ -78,6 +79,29 @@ TEST(MirrorMap, IdenticalForAnyThreadCount) {
   EXPECT_EQ(serial.maps.face, parallel.maps.face);
   EXPECT_EQ(serial.maps.distance, parallel.maps.distance);
   EXPECT_EQ(serial.maps.support, parallel.maps.support);
+}
+
+// The maps are the answers of the tree's queries without a start, ties included: which face wins
+// a tie (an image nearest to an edge or a corner) moves the partition, so a faster query that
+// starts from a neighbour's answer must give the same faces (tried with hints from the previous
+// image along a Morton curve, ties not re-run, fail here).
+TEST(MirrorMap, EqualQueriesWithoutAStartTiesIncluded) {
+  for (const IndexedMesh& indexed : {test::symmetricBlob(3), test::withNormalNoise(test::symmetricBlob(3), 0.004, 5),
+                                     test::transformed(test::torus(40, 16), test::randomRigidMotion(3, 1.0, 1.3))}) {
+    const Plane plane(Vec3(1.0, 0.2, 0.1).normalized(), 0.05);
+    const Maps m = computeFor(indexed, plane);
+    const TriangleTree tree(toIndexedMesh(m.mesh));
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+      const TriangleTree::Closest c = tree.closest(plane.reflectPoint(m.faces.centroid[f]));
+      ASSERT_EQ(m.maps.face[0][f], c.triangle) << "face " << f;
+    }
+    const Maps exact = computeFor(indexed, Plane(Vec3::UnitX(), 0.0));
+    const TriangleTree exactTree(toIndexedMesh(exact.mesh));
+    for (std::size_t f = 0; f < exact.faces.size(); ++f) {
+      const TriangleTree::Closest c = exactTree.closest(Plane(Vec3::UnitX(), 0.0).reflectPoint(exact.faces.centroid[f]));
+      ASSERT_EQ(exact.maps.face[0][f], c.triangle) << "face " << f;
+    }
+  }
 }
 
 TEST(MirrorMap, RejectsBadOptions) {
