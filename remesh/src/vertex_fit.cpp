@@ -255,10 +255,9 @@ struct Target {
 };
 
 // The triangles the previous evaluation found, as hints for the next: per input point its output
-// triangle, per output triangle the input triangle nearest to its first quadrature point.
+// triangle, per output quadrature point its input triangle.
 struct Hints {
   std::vector<int> forward;
-  std::vector<int> backward;
   std::vector<int> backwardStart;  // per output triangle: where its points start (faces + 1)
   std::vector<int> backwardPoint;  // per quadrature point
   std::vector<int> mirrored;  // per output triangle: the output triangle nearest to its mirror image
@@ -285,7 +284,6 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
   const Samples& input = target.samples;
   const bool first = hints.forward.empty();
   hints.forward.resize(input.points.size(), -1);
-  hints.backward.resize(faces.size(), -1);
   hints.mirrored.resize(faces.size(), -1);
   // Queries i = 0 ... n-1 with their hints; without any (the first evaluation), along a Morton
   // curve of the points, each from its predecessor's answer.
@@ -326,11 +324,12 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     for (const Residual& r : backward) ++firstPoint[r.face + 1];
     for (std::size_t f = 0; f < faces.size(); ++f) firstPoint[f + 1] += firstPoint[f];
     const bool same = hints.backwardStart.size() == firstPoint.size();
-    for (std::size_t f = 0; f < faces.size(); ++f) {
+    for (std::size_t f = 0; f < faces.size() && same; ++f) {
       const int begin = firstPoint[f], end = firstPoint[f + 1];
-      const bool kept = same && hints.backwardStart[f + 1] - hints.backwardStart[f] == end - begin;
+      const int before = hints.backwardStart[f], count = hints.backwardStart[f + 1] - before;
       for (int i = begin; i < end; ++i)
-        pointHint[i] = kept ? hints.backwardPoint[hints.backwardStart[f] + (i - begin)] : hints.backward[f];
+        pointHint[i] = count == end - begin ? hints.backwardPoint[before + (i - begin)]
+                                            : (count > 0 ? hints.backwardPoint[before] : -1);
     }
     hints.backwardStart = std::move(firstPoint);
   }
@@ -358,8 +357,7 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     r.value = n.dot(s - c.point);
     return c.triangle;
   });
-  for (std::size_t i = backward.size(); i-- > 0;) hints.backward[backward[i].face] = nearest[i];
-  hints.backwardPoint = nearest;
+  hints.backwardPoint = std::move(nearest);
   auto meanSquare = [](const std::vector<Residual>& rs) {
     double sw = 0.0, s = 0.0;
     for (const Residual& r : rs) sw += r.weight, s += r.weight * r.value * r.value;
