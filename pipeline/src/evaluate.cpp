@@ -29,15 +29,10 @@ class DistanceField {
   explicit DistanceField(const IndexedMesh& mesh) : tree_(mesh) {}
   std::vector<double> distances(const std::vector<Vec3>& points) const {
     std::vector<double> d(points.size());
-    const std::vector<int> order = mortonOrder(points);
-    parallelForChunks(points.size(), 1024, [&](std::size_t begin, std::size_t end) {
-      int hint = -1;
-      for (std::size_t k = begin; k < end; ++k) {
-        const int i = order[k];
-        const TriangleTree::Closest c = tree_.closest(points[i], hint);
-        hint = c.triangle;
-        d[i] = std::sqrt(c.squaredDistance);
-      }
+    alongMortonOrder(points, 1024, [&](std::size_t i, int hint) {
+      const TriangleTree::Closest c = tree_.closest(points[i], hint);
+      d[i] = std::sqrt(c.squaredDistance);
+      return c.triangle;
     });
     return d;
   }

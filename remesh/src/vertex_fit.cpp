@@ -288,15 +288,8 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
   // Queries i = 0 ... n-1 with their hints; without any (the first evaluation), along a Morton
   // curve of the points, each from its predecessor's answer.
   auto queryAll = [](const std::vector<Vec3>& points, const std::vector<int>& hint, auto&& query) {
-    if (!hint.empty()) {
-      parallelFor(points.size(), [&](std::size_t i) { query(i, hint[i]); }, 256);
-      return;
-    }
-    const std::vector<int> order = mortonOrder(points);
-    parallelForChunks(points.size(), 256, [&](std::size_t begin, std::size_t end) {
-      int previous = -1;
-      for (std::size_t k = begin; k < end; ++k) previous = query(order[k], previous);
-    });
+    if (hint.empty()) alongMortonOrder(points, 256, query);
+    else parallelFor(points.size(), [&](std::size_t i) { query(i, hint[i]); }, 256);
   };
   // Input -> output.
   const TriangleTree outputTree(x, faces);
@@ -372,9 +365,7 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     std::vector<int> nearestMirror(backward.size(), -1);
     parallelFor(backward.size(), [&](std::size_t i) {
       const Residual& b = backward[i];
-      const auto& t = faces[b.face];
-      const Vec3 s = b.bary[0] * x[t[0]] + b.bary[1] * x[t[1]] + b.bary[2] * x[t[2]];
-      const Vec3 image = plane.reflectPoint(s);
+      const Vec3 image = plane.reflectPoint(quadraturePoints[i]);
       const TriangleTree::Closest c = outputTree.closest(image, hints.mirrored[b.face]);
       nearestMirror[i] = c.triangle;
       Residual& r = mirrored[i];

@@ -61,5 +61,34 @@ TEST(MortonOrder, FlatBoxesAndNonFinitePoints) {
   for (int i = 0; i < static_cast<int>(points.size()); ++i) EXPECT_EQ(order[i], i);
 }
 
+TEST(AlongMortonOrder, VisitsEveryPointOnceWithItsPredecessorsAnswer) {
+  const std::vector<Vec3> points = shuffledGrid(12, 5);
+  const std::vector<int> order = mortonOrder(points);
+  std::vector<int> place(points.size());
+  for (std::size_t k = 0; k < order.size(); ++k) place[order[k]] = static_cast<int>(k);
+  auto run = [&] {
+    std::vector<int> calls(points.size(), 0), previousSeen(points.size(), -2);
+    alongMortonOrder(points, 100, [&](std::size_t i, int previous) {
+      ++calls[i];
+      previousSeen[i] = previous;
+      return static_cast<int>(i);  // the next point in the chunk sees this one
+    });
+    for (int c : calls) EXPECT_EQ(c, 1);
+    return previousSeen;
+  };
+  const std::vector<int> seen = run();
+  int starts = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int k = place[i];
+    if (seen[i] == -1) ++starts;
+    else EXPECT_EQ(seen[i], order[k - 1]) << "place " << k;
+  }
+  EXPECT_EQ(seen[order[0]], -1);
+  // Chunks of at most 100 points, at least 50 (TBB halves the range down to the grain).
+  EXPECT_GE(starts, static_cast<int>(points.size()) / 100);
+  EXPECT_LE(starts, 2 * static_cast<int>(points.size()) / 100 + 1);
+  EXPECT_EQ(run(), seen);  // the chunks depend on the size and the grain only
+}
+
 }  // namespace
 }  // namespace symremesh

@@ -30,8 +30,6 @@ class IncrementalIntersections {
   explicit IncrementalIntersections(std::vector<std::array<int, 3>> triangles);
 
   const std::vector<std::pair<int, int>>& update(const std::vector<Vec3>& positions);
-  // Forget the previous call (the next one tests everything).
-  void reset() { positions_.clear(); }
 
  private:
   std::vector<std::array<int, 3>> triangles_;

@@ -7,13 +7,13 @@
 // both produced), and, once all that holds, no mesh vertex farther than maxDeviation from the
 // output (a lost feature). The repair adds points where the dual broke — a point inside each side
 // of a fold, at the vertex of a lost feature, at the mesh face behind an intersecting triangle,
-// interior points at the farthest vertex of the broken cells, chord points on long chord pieces, mirrored when the
-// patch has a mirror — so the broken proxy is re-triangulated finer; a proxy that keeps breaking
-// falls back to all of its vertices (its original triangles).
+// interior points at the farthest vertex of the broken cells, chord points on long chord pieces,
+// mirrored when the patch has a mirror — so the broken proxy is re-triangulated finer; a proxy
+// that keeps breaking falls back to all of its vertices (its original triangles).
 #pragma once
 
-#include "symremesh/remesh/triangulate.h"
 #include "symremesh/remesh/face_intersections.h"
+#include "symremesh/remesh/triangulate.h"
 
 #include <string>
 #include <vector>

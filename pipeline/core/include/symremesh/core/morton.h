@@ -3,8 +3,10 @@
 // the vertex fit's first evaluation).
 #pragma once
 
+#include "symremesh/core/parallel.h"
 #include "symremesh/core/types.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace symremesh {
@@ -12,5 +14,18 @@ namespace symremesh {
 // Indices of `points` sorted by their 63-bit Morton code (21 bits per axis; ties by index).
 // Non-finite coordinates count as the box's minimum.
 std::vector<int> mortonOrder(const std::vector<Vec3>& points);
+
+// Calls previous = query(i, previous) for every point i along its Morton order, in chunks of at
+// most `grain` points that may run concurrently; `previous` is -1 at a chunk's start (the chunks
+// depend on the size and the grain only, as in parallelForChunks). For closest-point queries, `query` returns its answer's triangle,
+// the next query's hint.
+template <class Query>
+void alongMortonOrder(const std::vector<Vec3>& points, std::size_t grain, Query&& query) {
+  const std::vector<int> order = mortonOrder(points);
+  parallelForChunks(points.size(), grain, [&](std::size_t begin, std::size_t end) {
+    int previous = -1;
+    for (std::size_t k = begin; k < end; ++k) previous = query(static_cast<std::size_t>(order[k]), previous);
+  });
+}
 
 }  // namespace symremesh
