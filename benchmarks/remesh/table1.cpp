@@ -4,8 +4,8 @@
 // same and twice the proxies, together with the accuracy (RMSD) and the symmetry error of every
 // output and whether it is a valid 2-manifold. docs/benchmarks.md records the latest tables.
 //
-//   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1] [--rows bunny,igea,...]
-//          [--threads 0] [--samples 100000] [--symmetrize 0]
+//   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1] [--rows table1|beyond|all|bunny,...]
+//          [--threads 0] [--samples 100000] [--symmetrize 0] [--support-distance 0.01]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -76,6 +76,7 @@ struct RowSpec {
   int proxies = 0;
   std::string paperModel;  // the paper's triangles / proxies, as printed
   std::optional<double> paperSeconds;
+  bool inTable1 = true;    // false: a row beyond the paper's table, run only when --rows names it
 };
 
 std::vector<RowSpec> table1Rows() {
@@ -88,6 +89,14 @@ std::vector<RowSpec> table1Rows() {
       {"nefertiti", "Nefertiti", "nefertiti.obj", 0, 200, "—", std::nullopt},
       {"sacrum", "Sacrum-sized (Max Planck, 3× subdivided)", "max-planck-decimated.obj", 3, 200,
        "605K / 200", 491.0},
+      // Beyond Table 1: the other near-symmetric shared meshes, for the remesh issue's symmetry
+      // target (symmetric VSA at K against CGAL at 2K); --rows beyond selects all of them.
+      {"spot", "Spot", "spot.obj", 0, 50, "—", std::nullopt, false},
+      {"cow", "Cow", "cow.obj", 0, 50, "—", std::nullopt, false},
+      {"suzanne", "Suzanne", "suzanne.obj", 0, 50, "—", std::nullopt, false},
+      {"cheburashka", "Cheburashka", "cheburashka.obj", 0, 50, "—", std::nullopt, false},
+      {"homer", "Homer", "homer.obj", 0, 50, "—", std::nullopt, false},
+      {"fandisk", "Fandisk", "fandisk.obj", 0, 50, "—", std::nullopt, false},
   };
 }
 
@@ -161,6 +170,7 @@ struct BenchOptions {
   std::string rows;  // comma-separated keys; empty = all
   int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
   double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
+  double supportDistance = PartitionOptions{}.supportDistance;  // ours: how far a mirror image may lie
 };
 
 void progress(const std::string& line) { std::cerr << "[table1] " << line << std::endl; }
@@ -243,6 +253,10 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.iterations = o.iterations;
   remesh.partition.convergence = 0.0;
   remesh.meshing.fit.symmetryWeight = o.symmetrize;
+  if (o.supportDistance != PartitionOptions{}.supportDistance) {
+    remesh.partition.supportDistance = o.supportDistance;
+    remesh.partition.supportFromPlanes = false;
+  }
   std::vector<double> growing, whole;
   try {
     for (int run = 0; run < o.runs; ++run) {
@@ -384,6 +398,27 @@ std::string qualityCells(const MethodFigures& m) {
          validity(m);
 }
 
+// The remesh issue's target on a near-symmetric mesh, ours at K against CGAL at 2K: symmetry
+// error <= 0.5x and RMSD <= 1.05x CGAL's.
+std::string symmetryTargetCells(const RowResult& r) {
+  const auto& ours = r.ours.evaluation;
+  const auto& cgal = r.cgalDouble.evaluation;
+  if (!ours || !cgal || ours->symmetryErrorResult.empty() || cgal->symmetryErrorResult.empty() ||
+      !(cgal->rmsd > 0.0) || !(cgal->symmetryErrorResult.front() > 0.0))
+    return "— | — | —";
+  const double sym = ours->symmetryErrorResult.front() / cgal->symmetryErrorResult.front();
+  const double rmsd = ours->rmsd / cgal->rmsd;
+  std::vector<std::string> missed;
+  if (sym > 0.5) missed.push_back("sym. err. > 0.5×");
+  if (rmsd > 1.05) missed.push_back("RMSD > 1.05×");
+  std::string verdict = "yes";
+  if (!missed.empty()) {
+    verdict = "**no**: ";
+    for (std::size_t i = 0; i < missed.size(); ++i) verdict += (i ? ", " : "") + missed[i];
+  }
+  return format("%.2f×", sym) + " | " + format("%.2f×", rmsd) + " | " + verdict;
+}
+
 std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
                      const std::string& command, const RunLoad& load) {
   std::ostringstream s;
@@ -393,6 +428,8 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   s << "- " << o.iterations << " Lloyd iterations on both sides, " << o.maxPlanes
     << " detected plane(s) max, median of " << o.runs << " run(s); times in seconds";
   if (o.symmetrize > 0.0) s << "; ours with the fit's symmetry term at weight " << o.symmetrize;
+  if (o.supportDistance != PartitionOptions{}.supportDistance)
+    s << "; ours with the mirror support distance " << o.supportDistance << " of the diagonal";
   s << "\n\n";
 
   // Timing table.
@@ -428,13 +465,14 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
        " measured for the top detected plane (input column: the repaired input's own).\n\n";
   s << "| model | input sym. err. | ours: faces | ours: RMSD | ours: sym. err. | ours: validity"
        " | CGAL K: faces | CGAL K: RMSD | CGAL K: sym. err. | CGAL K: validity"
-       " | CGAL 2K: faces | CGAL 2K: RMSD | CGAL 2K: sym. err. | CGAL 2K: validity |\n";
-  s << "|---|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---:|---:|---|\n";
+       " | CGAL 2K: faces | CGAL 2K: RMSD | CGAL 2K: sym. err. | CGAL 2K: validity"
+       " | ours / CGAL 2K: sym. err. | ours / CGAL 2K: RMSD | symmetry target met |\n";
+  s << "|---|---:|---:|---:|---:|---|---:|---:|---:|---|---:|---:|---:|---|---:|---:|---|\n";
   for (const RowResult& r : rows) {
     if (!r.skipped.empty()) continue;
     s << "| " << r.spec.model << " | " << (r.planes.empty() ? "—" : sci(r.inputSymmetryError))
       << " | " << qualityCells(r.ours) << " | " << qualityCells(r.cgalSame) << " | "
-      << qualityCells(r.cgalDouble) << " |\n";
+      << qualityCells(r.cgalDouble) << " | " << symmetryTargetCells(r) << " |\n";
   }
 
   // Meshing alone: CGAL's partitions meshed by CGAL and by us.
@@ -515,7 +553,11 @@ int main(int argc, char** argv) {
   app.add_option("--samples", o.samples, "evaluation samples per surface")
       ->capture_default_str()->check(CLI::Range(100, 10000000));
   app.add_option("--rows", o.rows,
-                 "comma-separated rows: bunny,igea,teapot,maxplanck,mask,nefertiti,sacrum (default all)");
+                 "comma-separated rows: bunny,igea,teapot,maxplanck,mask,nefertiti,sacrum (table1, the "
+                 "default), spot,cow,suzanne,cheburashka,homer,fandisk (beyond), or all");
+  app.add_option("--support-distance", o.supportDistance,
+                 "ours: a face may pair with its mirror image within this x the diagonal")
+      ->capture_default_str()->check(CLI::Range(1e-6, 1.0));
   app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   app.add_option("--proxies", o.proxies,
@@ -529,16 +571,14 @@ int main(int argc, char** argv) {
   try {
     ThreadLimit limit(o.threads);
     // Phase 1: the selected rows.
-    std::vector<RowSpec> specs = table1Rows();
-    if (!o.rows.empty()) {
-      const std::vector<std::string> keys = splitList(o.rows);
-      std::vector<RowSpec> chosen;
-      for (const std::string& k : keys) {
-        const auto it = std::find_if(specs.begin(), specs.end(), [&](const RowSpec& r) { return r.key == k; });
-        if (it == specs.end()) throw UsageError("--rows: unknown row '" + k + "'");
-        chosen.push_back(*it);
-      }
-      specs = chosen;
+    const std::vector<RowSpec> all = table1Rows();
+    std::vector<RowSpec> specs;
+    for (const std::string& k : splitList(o.rows.empty() ? "table1" : o.rows)) {
+      const bool group = k == "table1" || k == "beyond" || k == "all";
+      for (const RowSpec& r : all)
+        if (group ? k == "all" || r.inTable1 == (k == "table1") : r.key == k) specs.push_back(r);
+      if (!group && (specs.empty() || specs.back().key != k))
+        throw UsageError("--rows: unknown row '" + k + "'");
     }
     if (o.proxies > 0)
       for (RowSpec& spec : specs) spec.proxies = o.proxies;

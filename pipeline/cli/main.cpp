@@ -67,6 +67,11 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--alpha", p.alpha, "position weight of the combined metric (0 = pure L2,1)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--seed", p.seed, "seed of the deterministic seeding")->capture_default_str();
+  cmd->add_option("--support-distance", p.supportDistance,
+                  "a face may pair with its mirror image when the image lies within this x the bbox diagonal of the surface "
+                  "(given: for every plane, detected ones too)")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str()
+      ->each([&p](const std::string&) { p.supportFromPlanes = false; });
   MeshingOptions& m = o.remeshOptions.meshing;
   cmd->add_option("--chord-error", m.chordError,
                   "secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")

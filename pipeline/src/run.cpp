@@ -233,6 +233,8 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                         {"teleports", remeshed.partition.teleports},
                         {"energy", remeshed.partition.energyPerIteration},
                         {"alpha", o.remeshOptions.partition.alpha},
+                        {"support_distance", o.remeshOptions.partition.supportDistance},
+                        {"support_from_planes", o.remeshOptions.partition.supportFromPlanes},
                         {"warnings", remeshed.partition.warnings},
                         {"timings", toJson(remeshed.timings)}};
     const MeshingReport& m = remeshed.meshing;

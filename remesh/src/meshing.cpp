@@ -7,6 +7,7 @@
 #include "symremesh/remesh/anchors.h"
 #include "symremesh/remesh/chords.h"
 #include "symremesh/remesh/edge_flips.h"
+#include "symremesh/remesh/face_intersections.h"
 #include "symremesh/remesh/mesh_validity.h"
 #include "symremesh/remesh/patch_mesh.h"
 #include "symremesh/remesh/triangulate.h"

@@ -233,7 +233,7 @@ struct VsaPartitioner::Impl {
     part.mirrorFace = maps.face;
     const std::size_t inputFaces = mesh.number_of_faces();
     std::vector<std::vector<float>> support = maps.support;
-    for (std::size_t k = 0; k < symmetryPlanes.size(); ++k) {
+    for (std::size_t k = 0; k < symmetryPlanes.size() && options.supportFromPlanes; ++k) {
       const std::vector<float>& given = symmetryPlanes[k].faceSupport;
       if (given.empty()) continue;
       if (given.size() != inputFaces) {

@@ -188,6 +188,24 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_GT(symmetrized["steps"].get<int>(), 0);
   EXPECT_GT(symmetrized["symmetry_before"].get<double>(), 0.0);
   EXPECT_LT(symmetrized["symmetry_after"].get<double>(), symmetrized["symmetry_before"].get<double>());
+  // --support-distance reaches the partition: with the plane moved off the mask's by 1 % of its
+  // diagonal (mirror images 2 % off), a wider support pairs more proxies.
+  const double diagonal = j["diagonal"].get<double>();
+  auto supported = [&](const std::string& extra) {
+    const std::string report = path("support" + std::to_string(extra.size()) + ".json");
+    const Outcome s = run("--quiet remesh " + path("mask.ply") + " -o " + path("support.obj") +
+                          " --force --proxies 20 --iterations 10 --plane 1,0,0," +
+                          std::to_string(0.01 * diagonal) + " " + extra + " --report " + report);
+    EXPECT_EQ(s.code, 0) << s.err;
+    return nlohmann::json::parse(slurp(report))["remesh"];
+  };
+  const auto narrow = supported(""), wide = supported("--support-distance 0.05");
+  EXPECT_EQ(narrow["support_distance"].get<double>(), 0.01);
+  EXPECT_TRUE(narrow["support_from_planes"].get<bool>());
+  EXPECT_EQ(wide["support_distance"].get<double>(), 0.05);
+  EXPECT_FALSE(wide["support_from_planes"].get<bool>());
+  EXPECT_GT(wide["symmetric_proxies"].get<int>(), narrow["symmetric_proxies"].get<int>());
+  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --support-distance 0").code, 2);
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace symremesh {
@@ -191,6 +192,36 @@ TEST(VsaPartition, GivenFaceSupportDecidesWhereMirrorsPair) {
   const PartitionResult w = partitionSurface(mesh, {wrongSize}, withProxies(24));
   EXPECT_EQ(w.warnings.size(), 1u);
   EXPECT_GT(mirrorConsistency(w.partition).mirroredFaceArea, 0.9);
+
+  // Without supportFromPlanes the support is measured on the mesh (supportDistance), the
+  // plane's own ignored: the blob is symmetric about x = 0, so it pairs.
+  PartitionOptions own = withProxies(24);
+  own.supportFromPlanes = false;
+  const PartitionResult o = partitionSurface(mesh, {none}, own);
+  expectValidPartition(o.partition, 0.002);
+  EXPECT_TRUE(o.warnings.empty());
+  EXPECT_GT(mirrorConsistency(o.partition).mirroredFaceArea, 0.9);
+}
+
+TEST(VsaPartition, SupportDistanceDecidesHowFarMirrorImagesMayLie) {
+  // The blob moved off its plane by 1 % of its diagonal (2 % between a face and its mirror image
+  // along x): the default support (0.01 of the diagonal; support >= 0.5 needs 0.005) refuses the
+  // faces that do not face sideways, 0.04 accepts them all.
+  IndexedMesh blob = test::symmetricBlob(3);
+  const double diagonal = boundingBox(blob.positions).diagonal();
+  for (Vec3& p : blob.positions) p.x() += 0.01 * diagonal;
+  const SurfaceMesh mesh = toSurfaceMesh(blob);
+  PartitionOptions near = withProxies(24), far = withProxies(24);
+  far.supportDistance = 0.04;
+  const PartitionResult a = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, near);
+  const PartitionResult b = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, far);
+  auto supported = [](const Partition& p) {
+    return std::count_if(p.faceSymmetry.begin(), p.faceSymmetry.end(), [](int k) { return k >= 0; }) /
+           static_cast<double>(p.faceSymmetry.size());
+  };
+  EXPECT_LT(supported(a.partition), 0.5);
+  EXPECT_GT(supported(b.partition), 0.9);
+  EXPECT_GT(mirrorConsistency(b.partition, 0.05).mirroredFaceArea, mirrorConsistency(a.partition, 0.05).mirroredFaceArea);
 }
 
 TEST(VsaPartition, SeveralPlanesEachFaceUsesItsStrongest) {

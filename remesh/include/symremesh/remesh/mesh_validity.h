@@ -12,13 +12,14 @@
 // that keeps breaking falls back to all of its vertices (its original triangles).
 #pragma once
 
-#include "symremesh/remesh/face_intersections.h"
 #include "symremesh/remesh/triangulate.h"
 
 #include <string>
 #include <vector>
 
 namespace symremesh {
+
+class IncrementalIntersections;  // face_intersections.h
 
 constexpr double kDegenerateHeight = 1e-9;
 

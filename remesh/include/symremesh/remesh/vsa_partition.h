@@ -21,11 +21,13 @@ struct PartitionOptions {
   std::uint64_t seed = 0;    // seeding is deterministic for a given seed
   bool teleport = true;      // merge the cheapest adjacent pair and re-seed in the worst region
   double convergence = 1e-4; // stop when the relative energy drop of an iteration is below this
-  // Per-face support of planes that come without one (user-typed planes): a face is supported
-  // when the reflection of its centroid lies within supportDistance (fraction of the bounding-box
-  // diagonal) of the surface and the normals agree within supportAngle (degrees).
+  // Per-face support of planes that come without one (user-typed planes, planes files), or of
+  // every plane when supportFromPlanes is false: a face is supported when the reflection of its
+  // centroid lies within supportDistance (fraction of the bounding-box diagonal) of the surface and
+  // the normals agree within supportAngle (degrees).
   double supportDistance = 0.01;
   double supportAngle = 30.0;
+  bool supportFromPlanes = true;  // use the per-face support a plane carries (detection's), if any
   double minSupport = 0.5;   // a face uses its strongest plane only when its support is >= this
 
   void validate() const;     // throws UsageError
