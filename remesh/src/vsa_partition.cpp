@@ -491,7 +491,15 @@ struct VsaPartitioner::Impl {
         part.proxies.push_back(proxyAtFace(f, preferred[f]));
         ++added;
       }
-      if (added == 0) throw ProcessingError("VSA seeding found no face for a new proxy");
+      // Every region is down to its seeds (a symmetric proxy holds a face on each side of its
+      // plane, so a mirror-symmetric mesh supports about half its faces as proxies).
+      if (added == 0) {
+        warnings.push_back(std::to_string(targetProxies) + " proxies were requested but only " +
+                           std::to_string(numProxies()) +
+                           " could be seeded: every region is down to its seed faces");
+        targetProxies = numProxies();
+        break;
+      }
       for (int i = 0; i < kSeedingIterations; ++i) floodAndRefit();
     }
     hasEnergy = true;

@@ -122,6 +122,21 @@ TEST(VsaPartition, MoreProxiesThanFacesAreClampedWithAWarning) {
   expectValidPartition(r.partition, 0.002);
 }
 
+TEST(VsaPartition, SymmetricProxiesAsManyAsTheFacesAllowWithAWarning) {
+  // A symmetric proxy holds a face on each side of the plane, so the sphere with its plane
+  // supports about half as many proxies as it has faces: seeding stops there with a warning
+  // (it used to throw).
+  const SurfaceMesh mesh = toSurfaceMesh(test::icosphere(1));
+  const std::vector<SymmetryPlane> plane{userPlane(Plane(Vec3::UnitX(), 0.0))};
+  const PartitionResult r = partitionSurface(mesh, plane, withProxies(static_cast<int>(mesh.number_of_faces())));
+  const std::size_t faces = r.partition.split.mesh.number_of_faces();
+  EXPECT_LT(r.partition.proxies.size(), faces);
+  EXPECT_GE(r.partition.proxies.size(), faces / 3);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.back().find("could be seeded"), std::string::npos) << r.warnings.back();
+  expectValidPartition(r.partition, 0.002);
+}
+
 TEST(VsaPartition, EveryComponentGetsAProxy) {
   test::RigidMotion shift;
   shift.translation = Vec3(5.0, 0.0, 0.0);
