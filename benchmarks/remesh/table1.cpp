@@ -5,7 +5,7 @@
 // output and whether it is a valid 2-manifold. docs/benchmarks.md records the latest tables.
 //
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1] [--rows table1|beyond|all|bunny,...]
-//          [--threads 0] [--samples 100000] [--symmetrize 0] [--support-distance 0.01]
+//          [--threads 0] [--samples 100000] [--symmetrize 0] [--support-distance 0.01] [--seeds 1]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -54,6 +54,7 @@
 
 using namespace symremesh;
 using bench::format;
+using bench::geometricMean;
 using bench::median;
 
 namespace {
@@ -65,6 +66,9 @@ double sumSeconds(const std::vector<StageTiming>& timings) {
   for (const StageTiming& t : timings) s += t.seconds;
   return s;
 }
+
+std::string seconds(double s) { return s < 1.0 ? format("%.3f", s) : s < 10.0 ? format("%.2f", s) : format("%.1f", s); }
+std::string sci(double v) { return format("%.2e", v); }
 
 // ---- the rows ----
 
@@ -138,6 +142,8 @@ struct MethodFigures {
   long outputFaces = 0;
   std::string remark;        // appended to the validity cell, e.g. a meshing fallback
   std::optional<EvaluateResult> evaluation;
+  // Ours only: RMSD and symmetry error of seeds 0 ... --seeds - 1 (seed 0 is `evaluation`'s).
+  std::vector<double> seedRmsd, seedSymmetry;
   // CGAL only: our meshing (extractMesh) of CGAL's partition, the meshing compared alone.
   std::optional<EvaluateResult> oursOnPartition;
   long oursOnPartitionFaces = 0;
@@ -171,6 +177,7 @@ struct BenchOptions {
   int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
   double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
   double supportDistance = PartitionOptions{}.supportDistance;  // ours: how far a mirror image may lie
+  int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the target columns)
 };
 
 void progress(const std::string& line) { std::cerr << "[table1] " << line << std::endl; }
@@ -285,6 +292,25 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   }
   row.ours.growingSeconds = median(growing);
   row.ours.wholeSeconds = median(whole);
+  // Accuracy over seeds: the partition is a local minimum that moves with the seeding.
+  if (row.ours.evaluation) {
+    auto record = [&](const EvaluateResult& e) {
+      row.ours.seedRmsd.push_back(e.rmsd);
+      if (!e.symmetryErrorResult.empty()) row.ours.seedSymmetry.push_back(e.symmetryErrorResult.front());
+    };
+    record(*row.ours.evaluation);
+    try {
+      for (int seed = 1; seed < o.seeds; ++seed) {
+        RemeshOptions seeded = remesh;
+        seeded.partition.seed = static_cast<std::uint64_t>(seed);
+        const RemeshResult r = remeshSurface(mesh, row.planes, seeded);
+        record(evaluate(input, toIndexedMesh(r.mesh), errorPlanes, eval));
+        progress("  ours seed " + std::to_string(seed) + ": RMSD " + sci(row.ours.seedRmsd.back()));
+      }
+    } catch (const std::exception& e) {
+      row.notes.push_back(std::string("ours, another seed failed: ") + e.what());
+    }
+  }
 
   // Phase 4: CGAL VSA with the same and twice the proxies (sequential).
   row.cgalSame = measureCgal(mesh, input, spec.proxies, errorPlanes, o, eval);
@@ -354,8 +380,6 @@ std::string machineDescription(int threads, const RunLoad& load) {
   return s.str();
 }
 
-std::string seconds(double s) { return s < 10.0 ? format("%.2f", s) : format("%.1f", s); }
-std::string sci(double v) { return format("%.2e", v); }
 
 std::string validity(const std::optional<EvaluateResult>& evaluation, const std::string& remark) {
   if (!evaluation) return "—";
@@ -406,8 +430,9 @@ std::string symmetryTargetCells(const RowResult& r) {
   if (!ours || !cgal || ours->symmetryErrorResult.empty() || cgal->symmetryErrorResult.empty() ||
       !(cgal->rmsd > 0.0) || !(cgal->symmetryErrorResult.front() > 0.0))
     return "— | — | —";
-  const double sym = ours->symmetryErrorResult.front() / cgal->symmetryErrorResult.front();
-  const double rmsd = ours->rmsd / cgal->rmsd;
+  // Over seeds (geometric means) when --seeds ran more than one.
+  const double sym = geometricMean(r.ours.seedSymmetry) / cgal->symmetryErrorResult.front();
+  const double rmsd = geometricMean(r.ours.seedRmsd) / cgal->rmsd;
   std::vector<std::string> missed;
   if (sym > 0.5) missed.push_back("sym. err. > 0.5×");
   if (rmsd > 1.05) missed.push_back("RMSD > 1.05×");
@@ -462,7 +487,11 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   // Quality table.
   s << "\n### Accuracy, symmetry and validity of the outputs\n\n";
   s << "RMSD and symmetry error relative to the input's bounding-box diagonal; the symmetry error is"
-       " measured for the top detected plane (input column: the repaired input's own).\n\n";
+       " measured for the top detected plane (input column: the repaired input's own).";
+  if (o.seeds > 1)
+    s << " Ours: seed 0; the ours / CGAL 2K columns use the geometric means over seeds 0 … " << o.seeds - 1
+      << " (per seed in the notes).";
+  s << "\n\n";
   s << "| model | input sym. err. | ours: faces | ours: RMSD | ours: sym. err. | ours: validity"
        " | CGAL K: faces | CGAL K: RMSD | CGAL K: sym. err. | CGAL K: validity"
        " | CGAL 2K: faces | CGAL 2K: RMSD | CGAL 2K: sym. err. | CGAL 2K: validity"
@@ -518,6 +547,12 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
       for (std::size_t i = 0; i < r.stages.size(); ++i)
         s << (i ? ", " : " ") << r.stages[i].stage << " " << format("%.2f", r.stages[i].seconds);
     }
+    if (r.ours.seedRmsd.size() > 1) {
+      s << "; ours over seeds 0 … " << r.ours.seedRmsd.size() - 1 << ", RMSD";
+      for (double v : r.ours.seedRmsd) s << " " << sci(v);
+      s << ", sym. err.";
+      for (double v : r.ours.seedSymmetry) s << " " << sci(v);
+    }
     for (const std::string& n : r.notes) s << "; " << n;
     if (!r.ours.failure.empty()) s << "; ours failed: " << r.ours.failure;
     if (!r.cgalSame.failure.empty()) s << "; CGAL K failed: " << r.cgalSame.failure;
@@ -555,6 +590,8 @@ int main(int argc, char** argv) {
   app.add_option("--rows", o.rows,
                  "comma-separated rows: bunny,igea,teapot,maxplanck,mask,nefertiti,sacrum (table1, the "
                  "default), spot,cow,suzanne,cheburashka,homer,fandisk (beyond), or all");
+  app.add_option("--seeds", o.seeds, "ours: accuracy over seeds 0 ... N-1 (the target columns use their geometric means)")
+      ->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--support-distance", o.supportDistance,
                  "ours: a face may pair with its mirror image within this x the diagonal")
       ->capture_default_str()->check(CLI::Range(1e-6, 1.0));

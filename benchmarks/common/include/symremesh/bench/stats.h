@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -14,6 +15,14 @@ inline double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// The geometric mean of positive values (those <= 0 count as 1e-300); 0 for none.
+inline double geometricMean(const std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  double log = 0.0;
+  for (double x : values) log += std::log(std::max(x, 1e-300));
+  return std::exp(log / static_cast<double>(values.size()));
 }
 
 inline double maxOf(const std::vector<double>& values) {
