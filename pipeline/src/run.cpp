@@ -210,8 +210,14 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
     remeshed = remeshToTarget(repaired.mesh, input, planes, o, progress, say, target);
     if (!target.is_null()) report["target"] = target;
     timings.push_back({"remesh", secondsSince(t0)});
-    for (const std::string& w : remeshed.partition.warnings) say("warning: " + w);
     output = toIndexedMesh(remeshed.mesh);
+    std::vector<std::string> warnings = remeshed.partition.warnings;
+    // Not a simplification: too many proxies for this mesh (a coarse soup, or one of many
+    // components, each of which needs a proxy).
+    if (!remeshed.meshing.fellBackToInput && output.numFaces() >= input.numFaces())
+      warnings.push_back("the output has " + std::to_string(output.numFaces()) + " faces, no fewer than the input's " +
+                         std::to_string(input.numFaces()) + ": fewer proxies would simplify it");
+    for (const std::string& w : warnings) say("warning: " + w);
     const Partition& part = remeshed.partition.partition;
     // Proxies and patches.
     const int proxies = static_cast<int>(part.proxies.size());
@@ -235,7 +241,7 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                         {"alpha", o.remeshOptions.partition.alpha},
                         {"support_distance", o.remeshOptions.partition.supportDistance},
                         {"support_from_planes", o.remeshOptions.partition.supportFromPlanes},
-                        {"warnings", remeshed.partition.warnings},
+                        {"warnings", warnings},
                         {"timings", toJson(remeshed.timings)}};
     const MeshingReport& m = remeshed.meshing;
     report["meshing"] = {{"chord_error", o.remeshOptions.meshing.chordError},

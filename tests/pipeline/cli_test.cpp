@@ -265,6 +265,32 @@ TEST_F(Cli, FaceAndErrorTargets) {
   EXPECT_EQ(run("run " + path("m.ply") + " -o " + path("g.ply") + " --faces 300 --proxies 20").code, 2);
 }
 
+// An output that is not smaller than its input (too many proxies for the mesh) is flagged, on
+// stderr and in the report; a real simplification is not.
+TEST_F(Cli, AnOutputNoSmallerThanItsInputIsFlagged) {
+  {
+    std::ofstream octahedron(path("octahedron.obj"));
+    octahedron << "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+                  "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n";
+  }
+  auto flagged = [](const nlohmann::json& report) {
+    for (const auto& w : report["remesh"]["warnings"])
+      if (w.get<std::string>().find("no fewer than the input's") != std::string::npos) return true;
+    return false;
+  };
+  const Outcome o = run("run " + path("octahedron.obj") + " -o " + path("octahedron.ply") +
+                        " --proxies 4 --report " + path("octahedron.json"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("no fewer than the input's 8"), std::string::npos) << o.err;
+  const auto report = nlohmann::json::parse(slurp(path("octahedron.json")));
+  EXPECT_GE(report["output"]["faces"].get<long>(), 8);
+  EXPECT_TRUE(flagged(report));
+  ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.ply")).code, 0);
+  ASSERT_EQ(run("--quiet run " + path("m.ply") + " -o " + path("m.obj") + " --proxies 20 --iterations 5 --report " +
+                path("m.json")).code, 0);
+  EXPECT_FALSE(flagged(nlohmann::json::parse(slurp(path("m.json")))));
+}
+
 TEST_F(Cli, RenderAndHeatmapWritePicturesWeCanReadBack) {
   ASSERT_EQ(run("generate mask --faces 3000 -o " + path("m.ply")).code, 0);
   const Outcome r = run("run " + path("m.ply") + " -o " + path("r.ply") + " --proxies 10 --iterations 3" +
