@@ -4,8 +4,9 @@
 // same and twice the proxies, together with the accuracy (RMSD) and the symmetry error of every
 // output and whether it is a valid 2-manifold. docs/benchmarks.md records the latest tables.
 //
-//   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1] [--rows table1|beyond|all|bunny,...]
-//          [--threads 0] [--samples 100000] [--symmetrize 0] [--support-distance 0.01] [--seeds 1]
+//   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1]
+//          [--rows table1|beyond|all|bunny,...] [--threads 0] [--samples 100000]
+//          [--symmetrize 0] [--support-distance 0.01] [--seeds 1]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -67,7 +68,10 @@ double sumSeconds(const std::vector<StageTiming>& timings) {
   return s;
 }
 
-std::string seconds(double s) { return s < 1.0 ? format("%.3f", s) : s < 10.0 ? format("%.2f", s) : format("%.1f", s); }
+// Seconds to the millisecond under 1 s, then two decimals, then one.
+std::string seconds(double s) {
+  return s < 1.0 ? format("%.3f", s) : s < 10.0 ? format("%.2f", s) : format("%.1f", s);
+}
 std::string sci(double v) { return format("%.2e", v); }
 
 // ---- the rows ----
@@ -80,7 +84,7 @@ struct RowSpec {
   int proxies = 0;
   std::string paperModel;  // the paper's triangles / proxies, as printed
   std::optional<double> paperSeconds;
-  bool inTable1 = true;    // false: a row beyond the paper's table, run only when --rows names it
+  bool inTable1 = true;  // false: a row beyond the paper's table, run only when --rows names it
 };
 
 std::vector<RowSpec> table1Rows() {
@@ -173,11 +177,12 @@ struct BenchOptions {
   int iterations = 30;
   int threads = 0;
   int samples = 100000;
-  std::string rows;  // comma-separated keys; empty = all
+  std::string rows;  // comma-separated keys or table1 / beyond / all; empty = table1
   int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
   double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
-  double supportDistance = PartitionOptions{}.supportDistance;  // ours: how far a mirror image may lie
-  int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the target columns)
+  // Ours: how far a mirror image may lie (given: replaces detection's support).
+  double supportDistance = PartitionOptions{}.supportDistance;
+  int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the targets)
 };
 
 void progress(const std::string& line) { std::cerr << "[table1] " << line << std::endl; }
@@ -296,7 +301,8 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   if (row.ours.evaluation) {
     auto record = [&](const EvaluateResult& e) {
       row.ours.seedRmsd.push_back(e.rmsd);
-      if (!e.symmetryErrorResult.empty()) row.ours.seedSymmetry.push_back(e.symmetryErrorResult.front());
+      if (!e.symmetryErrorResult.empty())
+        row.ours.seedSymmetry.push_back(e.symmetryErrorResult.front());
     };
     record(*row.ours.evaluation);
     try {
@@ -379,7 +385,6 @@ std::string machineDescription(int threads, const RunLoad& load) {
   s << "- date: " << date << "; compiler: " << __VERSION__ << "; CGAL " << CGAL_VERSION_STR << "\n";
   return s.str();
 }
-
 
 std::string validity(const std::optional<EvaluateResult>& evaluation, const std::string& remark) {
   if (!evaluation) return "—";
@@ -489,8 +494,8 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   s << "RMSD and symmetry error relative to the input's bounding-box diagonal; the symmetry error is"
        " measured for the top detected plane (input column: the repaired input's own).";
   if (o.seeds > 1)
-    s << " Ours: seed 0; the ours / CGAL 2K columns use the geometric means over seeds 0 … " << o.seeds - 1
-      << " (per seed in the notes).";
+    s << " Ours: seed 0; the ours / CGAL 2K columns use the geometric means over seeds 0 … "
+      << o.seeds - 1 << " (per seed in the notes).";
   s << "\n\n";
   s << "| model | input sym. err. | ours: faces | ours: RMSD | ours: sym. err. | ours: validity"
        " | CGAL K: faces | CGAL K: RMSD | CGAL K: sym. err. | CGAL K: validity"
@@ -588,9 +593,11 @@ int main(int argc, char** argv) {
   app.add_option("--samples", o.samples, "evaluation samples per surface")
       ->capture_default_str()->check(CLI::Range(100, 10000000));
   app.add_option("--rows", o.rows,
-                 "comma-separated rows: bunny,igea,teapot,maxplanck,mask,nefertiti,sacrum (table1, the "
-                 "default), spot,cow,suzanne,cheburashka,homer,fandisk (beyond), or all");
-  app.add_option("--seeds", o.seeds, "ours: accuracy over seeds 0 ... N-1 (the target columns use their geometric means)")
+                 "comma-separated rows: bunny,igea,teapot,maxplanck,mask,nefertiti,sacrum "
+                 "(table1, the default), spot,cow,suzanne,cheburashka,homer,fandisk (beyond), "
+                 "or all");
+  app.add_option("--seeds", o.seeds,
+                 "ours: accuracy over seeds 0 ... N-1 (the target columns use geometric means)")
       ->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--support-distance", o.supportDistance,
                  "ours: a face may pair with its mirror image within this x the diagonal")

@@ -68,8 +68,8 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--seed", p.seed, "seed of the deterministic seeding")->capture_default_str();
   cmd->add_option("--support-distance", p.supportDistance,
-                  "a face may pair with its mirror image when the image lies within this x the bbox diagonal of the surface "
-                  "(given: for every plane, detected ones too)")
+                  "a face may pair with its mirror image when the image lies within this x the "
+                  "bbox diagonal of the surface (given: for every plane, detected ones too)")
       ->check(CLI::Range(1e-6, 1.0))->capture_default_str()
       ->each([&p](const std::string&) { p.supportFromPlanes = false; });
   MeshingOptions& m = o.remeshOptions.meshing;

@@ -215,8 +215,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
     // Not a simplification: too many proxies for this mesh (a coarse soup, or one of many
     // components, each of which needs a proxy).
     if (!remeshed.meshing.fellBackToInput && output.numFaces() >= input.numFaces())
-      warnings.push_back("the output has " + std::to_string(output.numFaces()) + " faces, no fewer than the input's " +
-                         std::to_string(input.numFaces()) + ": fewer proxies would simplify it");
+      warnings.push_back("the output has " + std::to_string(output.numFaces()) +
+                         " faces, no fewer than the input's " + std::to_string(input.numFaces()) +
+                         ": fewer proxies would simplify it");
     for (const std::string& w : warnings) say("warning: " + w);
     const Partition& part = remeshed.partition.partition;
     // Proxies and patches.

@@ -205,7 +205,8 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_EQ(wide["support_distance"].get<double>(), 0.05);
   EXPECT_FALSE(wide["support_from_planes"].get<bool>());
   EXPECT_GT(wide["symmetric_proxies"].get<int>(), narrow["symmetric_proxies"].get<int>());
-  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --support-distance 0").code, 2);
+  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --support-distance 0").code,
+            2);
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an
@@ -286,8 +287,9 @@ TEST_F(Cli, AnOutputNoSmallerThanItsInputIsFlagged) {
   EXPECT_GE(report["output"]["faces"].get<long>(), 8);
   EXPECT_TRUE(flagged(report));
   ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.ply")).code, 0);
-  ASSERT_EQ(run("--quiet run " + path("m.ply") + " -o " + path("m.obj") + " --proxies 20 --iterations 5 --report " +
-                path("m.json")).code, 0);
+  ASSERT_EQ(run("--quiet run " + path("m.ply") + " -o " + path("m.obj") +
+                " --proxies 20 --iterations 5 --report " + path("m.json")).code,
+            0);
   EXPECT_FALSE(flagged(nlohmann::json::parse(slurp(path("m.json")))));
 }
 

@@ -128,10 +128,11 @@ TEST(VsaPartition, SymmetricProxiesAsManyAsTheFacesAllowWithAWarning) {
   // (it used to throw).
   const SurfaceMesh mesh = toSurfaceMesh(test::icosphere(1));
   const std::vector<SymmetryPlane> plane{userPlane(Plane(Vec3::UnitX(), 0.0))};
-  const PartitionResult r = partitionSurface(mesh, plane, withProxies(static_cast<int>(mesh.number_of_faces())));
-  const std::size_t faces = r.partition.split.mesh.number_of_faces();
-  EXPECT_LT(r.partition.proxies.size(), faces);
-  EXPECT_GE(r.partition.proxies.size(), faces / 3);
+  const int faces = static_cast<int>(mesh.number_of_faces());
+  const PartitionResult r = partitionSurface(mesh, plane, withProxies(faces));
+  const std::size_t split = r.partition.split.mesh.number_of_faces();
+  EXPECT_LT(r.partition.proxies.size(), split);
+  EXPECT_GE(r.partition.proxies.size(), split / 3);
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_NE(r.warnings.back().find("could be seeded"), std::string::npos) << r.warnings.back();
   expectValidPartition(r.partition, 0.002);
@@ -231,12 +232,14 @@ TEST(VsaPartition, SupportDistanceDecidesHowFarMirrorImagesMayLie) {
   const PartitionResult a = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, near);
   const PartitionResult b = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, far);
   auto supported = [](const Partition& p) {
-    return std::count_if(p.faceSymmetry.begin(), p.faceSymmetry.end(), [](int k) { return k >= 0; }) /
-           static_cast<double>(p.faceSymmetry.size());
+    const auto supportedFaces =
+        std::count_if(p.faceSymmetry.begin(), p.faceSymmetry.end(), [](int k) { return k >= 0; });
+    return supportedFaces / static_cast<double>(p.faceSymmetry.size());
   };
   EXPECT_LT(supported(a.partition), 0.5);
   EXPECT_GT(supported(b.partition), 0.9);
-  EXPECT_GT(mirrorConsistency(b.partition, 0.05).mirroredFaceArea, mirrorConsistency(a.partition, 0.05).mirroredFaceArea);
+  EXPECT_GT(mirrorConsistency(b.partition, 0.05).mirroredFaceArea,
+            mirrorConsistency(a.partition, 0.05).mirroredFaceArea);
 }
 
 TEST(VsaPartition, SeveralPlanesEachFaceUsesItsStrongest) {
