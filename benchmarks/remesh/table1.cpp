@@ -180,8 +180,8 @@ struct BenchOptions {
   std::string rows;  // comma-separated keys or table1 / beyond / all; empty = table1
   int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
   double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
-  // Ours: how far a mirror image may lie (given: replaces detection's support).
-  double supportDistance = PartitionOptions{}.supportDistance;
+  // Ours: how far a mirror image may lie; given, it replaces detection's per-face support.
+  std::optional<double> supportDistance;
   int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the targets)
 };
 
@@ -265,8 +265,8 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.iterations = o.iterations;
   remesh.partition.convergence = 0.0;
   remesh.meshing.fit.symmetryWeight = o.symmetrize;
-  if (o.supportDistance != PartitionOptions{}.supportDistance) {
-    remesh.partition.supportDistance = o.supportDistance;
+  if (o.supportDistance) {
+    remesh.partition.supportDistance = *o.supportDistance;
     remesh.partition.supportFromPlanes = false;
   }
   std::vector<double> growing, whole;
@@ -458,8 +458,8 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   s << "- " << o.iterations << " Lloyd iterations on both sides, " << o.maxPlanes
     << " detected plane(s) max, median of " << o.runs << " run(s); times in seconds";
   if (o.symmetrize > 0.0) s << "; ours with the fit's symmetry term at weight " << o.symmetrize;
-  if (o.supportDistance != PartitionOptions{}.supportDistance)
-    s << "; ours with the mirror support distance " << o.supportDistance << " of the diagonal";
+  if (o.supportDistance)
+    s << "; ours with the mirror support distance " << *o.supportDistance << " of the diagonal";
   s << "\n\n";
 
   // Timing table.
@@ -600,8 +600,9 @@ int main(int argc, char** argv) {
                  "ours: accuracy over seeds 0 ... N-1 (the target columns use geometric means)")
       ->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--support-distance", o.supportDistance,
-                 "ours: a face may pair with its mirror image within this x the diagonal")
-      ->capture_default_str()->check(CLI::Range(1e-6, 1.0));
+                 "ours: a face may pair with its mirror image within this x the diagonal "
+                 "(given: instead of detection's per-face support)")
+      ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   app.add_option("--proxies", o.proxies,

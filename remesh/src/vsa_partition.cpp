@@ -233,7 +233,8 @@ struct VsaPartitioner::Impl {
     part.mirrorFace = maps.face;
     const std::size_t inputFaces = mesh.number_of_faces();
     std::vector<std::vector<float>> support = maps.support;
-    for (std::size_t k = 0; k < symmetryPlanes.size() && options.supportFromPlanes; ++k) {
+    const std::size_t planesWithOwnSupport = options.supportFromPlanes ? symmetryPlanes.size() : 0;
+    for (std::size_t k = 0; k < planesWithOwnSupport; ++k) {
       const std::vector<float>& given = symmetryPlanes[k].faceSupport;
       if (given.empty()) continue;
       if (given.size() != inputFaces) {
@@ -497,7 +498,6 @@ struct VsaPartitioner::Impl {
         warnings.push_back(std::to_string(targetProxies) + " proxies were requested but only " +
                            std::to_string(numProxies()) +
                            " could be seeded: every region is down to its seed faces");
-        targetProxies = numProxies();
         break;
       }
       for (int i = 0; i < kSeedingIterations; ++i) floodAndRefit();

@@ -88,18 +88,15 @@ TEST(MirrorMap, IdenticalForAnyThreadCount) {
 TEST(MirrorMap, EqualQueriesWithoutAStartTiesIncluded) {
   for (const IndexedMesh& indexed : {test::symmetricBlob(3), test::withNormalNoise(test::symmetricBlob(3), 0.004, 5),
                                      test::transformed(test::torus(40, 16), test::randomRigidMotion(3, 1.0, 1.3))}) {
-    const Plane plane(Vec3(1.0, 0.2, 0.1).normalized(), 0.05);
-    const Maps m = computeFor(indexed, plane);
-    const TriangleTree tree(toIndexedMesh(m.mesh));
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-      const TriangleTree::Closest c = tree.closest(plane.reflectPoint(m.faces.centroid[f]));
-      ASSERT_EQ(m.maps.face[0][f], c.triangle) << "face " << f;
-    }
-    const Maps exact = computeFor(indexed, Plane(Vec3::UnitX(), 0.0));
-    const TriangleTree exactTree(toIndexedMesh(exact.mesh));
-    for (std::size_t f = 0; f < exact.faces.size(); ++f) {
-      const TriangleTree::Closest c = exactTree.closest(Plane(Vec3::UnitX(), 0.0).reflectPoint(exact.faces.centroid[f]));
-      ASSERT_EQ(exact.maps.face[0][f], c.triangle) << "face " << f;
+    // A plane that is no symmetry of the shapes, and the blobs' own (images on the surface).
+    for (const Plane& plane :
+         {Plane(Vec3(1.0, 0.2, 0.1).normalized(), 0.05), Plane(Vec3::UnitX(), 0.0)}) {
+      const Maps m = computeFor(indexed, plane);
+      const TriangleTree tree(toIndexedMesh(m.mesh));
+      for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        const TriangleTree::Closest c = tree.closest(plane.reflectPoint(m.faces.centroid[f]));
+        ASSERT_EQ(m.maps.face[0][f], c.triangle) << "face " << f;
+      }
     }
   }
 }

@@ -17,8 +17,8 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points);
 
 // Calls previous = query(i, previous) for every point i along its Morton order, in chunks of at
 // most `grain` points that may run concurrently; `previous` is -1 at a chunk's start (the chunks
-// depend on the size and the grain only, as in parallelForChunks). For closest-point queries, `query` returns its answer's triangle,
-// the next query's hint.
+// depend on the size and the grain only, as in parallelForChunks). For closest-point queries,
+// `query` returns its answer's triangle, the next query's hint.
 template <class Query>
 void alongMortonOrder(const std::vector<Vec3>& points, std::size_t grain, Query&& query) {
   const std::vector<int> order = mortonOrder(points);
