@@ -11,6 +11,7 @@ set(SYMREMESH_PARTITION_SOURCES
 set(SYMREMESH_MESHING_SOURCES
   src/patch_mesh.cpp
   src/anchors.cpp
+  src/anchor_clusters.cpp
   src/chords.cpp
   src/triangulate.cpp
   src/edge_flips.cpp

@@ -6,7 +6,7 @@
 //
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1]
 //          [--rows table1|beyond|all|bunny,...] [--threads 0] [--samples 100000]
-//          [--symmetrize 0] [--support-distance 0.01] [--seeds 1]
+//          [--symmetrize 0] [--support-distance 0.01] [--anchor-cluster 0.03] [--seeds 1]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -182,6 +182,7 @@ struct BenchOptions {
   double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
   // Ours: how far a mirror image may lie; given, it replaces detection's per-face support.
   std::optional<double> supportDistance;
+  double anchorCluster = MeshingOptions{}.anchorClusterLength;  // ours (meshing.h)
   int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the targets)
 };
 
@@ -265,6 +266,7 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.iterations = o.iterations;
   remesh.partition.convergence = 0.0;
   remesh.meshing.fit.symmetryWeight = o.symmetrize;
+  remesh.meshing.anchorClusterLength = o.anchorCluster;
   if (o.supportDistance) {
     remesh.partition.supportDistance = *o.supportDistance;
     remesh.partition.supportFromPlanes = false;
@@ -460,6 +462,8 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   if (o.symmetrize > 0.0) s << "; ours with the fit's symmetry term at weight " << o.symmetrize;
   if (o.supportDistance)
     s << "; ours with the mirror support distance " << *o.supportDistance << " of the diagonal";
+  if (o.anchorCluster != MeshingOptions{}.anchorClusterLength)
+    s << "; ours with anchor clusters up to " << o.anchorCluster << " of the diagonal";
   s << "\n\n";
 
   // Timing table.
@@ -603,6 +607,11 @@ int main(int argc, char** argv) {
                  "ours: a face may pair with its mirror image within this x the diagonal "
                  "(given: instead of detection's per-face support)")
       ->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--anchor-cluster", o.anchorCluster,
+                 "ours: corresponding anchor clusters joined by boundaries up to this x the "
+                 "diagonal merge (0 = off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   app.add_option("--proxies", o.proxies,

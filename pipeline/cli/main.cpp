@@ -76,6 +76,11 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--chord-error", m.chordError,
                   "secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
       ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  cmd->add_option("--anchor-cluster", m.anchorClusterLength,
+                  "unpaired anchors joined by boundaries at most this x the bbox diagonal long "
+                  "merge with a corresponding cluster across a plane into one point (0 = off)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   cmd->add_option("--max-deviation", m.maxDeviation,
                   "a mesh vertex farther than this x the bbox diagonal from the output gets a point (0 = unchecked)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();

@@ -249,6 +249,8 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                          {"max_deviation", o.remeshOptions.meshing.maxDeviation},
                          {"anchors", m.anchors},
                          {"mirrored_anchors", m.mirroredAnchors},
+                         {"anchor_cluster_length", o.remeshOptions.meshing.anchorClusterLength},
+                         {"merged_anchors", m.mergedAnchors},
                          {"secondary_points", m.secondaryPoints},
                          {"flips", m.flips},
                          {"repairs_added_points", m.repairsAddedPoints},

@@ -4,6 +4,8 @@
 // edge length), ours is a fraction of the bounding-box diagonal, independent of the tessellation.
 #include "symremesh/remesh/chords.h"
 
+#include "symremesh/remesh/anchor_clusters.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -256,15 +258,21 @@ void matchChords(const PatchMesh& mesh, const MeshPoints& points, ChordSet& chor
 
 void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedralWeight,
                           ChordSet& chords, MeshPoints& points) {
-  // Phase 1: minimum counts: two on closed chords, one on chords sharing both end points.
+  // Phase 1: minimum counts: two on closed chords, one on chords sharing both end points (points:
+  // a merged anchor cluster is one).
   std::map<std::pair<int, int>, int> parallel;
-  for (const Chord& chord : chords.chords) {
-    const int a = chord.path.front(), b = chord.path.back();
-    if (a != b) parallel[{std::min(a, b), std::max(a, b)}] += 1;
-  }
+  auto ends = [&](const Chord& chord) {
+    const int a = points.pointOfVertex[chord.path.front()],
+              b = points.pointOfVertex[chord.path.back()];
+    return std::make_pair(std::min(a, b), std::max(a, b));
+  };
+  for (const Chord& chord : chords.chords)
+    if (!chord.closed() && !collapsedChord(points, chord)) parallel[ends(chord)] += 1;
 
   for (int c = 0; c < static_cast<int>(chords.chords.size()); ++c) {
     Chord& chord = chords.chords[c];
+    // A chord inside a merged anchor cluster collapses to its point: nothing to split.
+    if (collapsedChord(points, chord)) continue;
     const int last = static_cast<int>(chord.path.size()) - 1;
     std::vector<int> splits;
     if (chord.partner >= 0 && chord.partner < c) {
@@ -311,10 +319,7 @@ void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedra
     }
     for (int i : splits) insertSorted(chord.pointIndices, i);
     // Phase 3: enforce the minimum by splitting the longest splittable piece.
-    int needed = chord.closed() ? 2 : (parallel[{std::min(chord.path.front(), chord.path.back()),
-                                                  std::max(chord.path.front(), chord.path.back())}] > 1
-                                           ? 1
-                                           : 0);
+    int needed = chord.closed() ? 2 : (parallel[ends(chord)] > 1 ? 1 : 0);
     while (static_cast<int>(chord.pointIndices.size()) - 2 < needed) {
       int bestPiece = -1;
       double bestLength = -1.0;

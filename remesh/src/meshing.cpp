@@ -4,6 +4,7 @@
 #include "symremesh/remesh/meshing.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/remesh/anchor_clusters.h"
 #include "symremesh/remesh/anchors.h"
 #include "symremesh/remesh/chords.h"
 #include "symremesh/remesh/edge_flips.h"
@@ -46,6 +47,7 @@ SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
 void MeshingOptions::validate() const {
   if (!(chordError > 0.0)) throw UsageError("meshing: chordError must be > 0");
   if (!(anchorMatchDistance >= 0.0)) throw UsageError("meshing: anchorMatchDistance must be >= 0");
+  if (!(anchorClusterLength >= 0.0)) throw UsageError("meshing: anchorClusterLength must be >= 0");
   if (!(minPatchFraction >= 0.0 && minPatchFraction < 1.0))
     throw UsageError("meshing: minPatchFraction must be in [0, 1)");
   if (maxRepairRounds < 0) throw UsageError("meshing: maxRepairRounds must be >= 0");
@@ -78,6 +80,10 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   std::vector<char> isAnchor = findAnchorVertices(mesh, options.planeAnchors);
   ChordSet chords = traceChords(mesh, isAnchor);
   MeshPoints points = placeAnchors(mesh, isAnchor, options.anchorMatchDistance);
+  if (options.anchorClusterLength > 0.0) {
+    report.mergedAnchors = mergeAnchorClusters(mesh, chords, points, options.anchorClusterLength,
+                                               options.anchorMatchDistance);
+  }
   matchChords(mesh, points, chords, options.anchorMatchDistance);
   report.anchors = points.size();
   for (const MeshPoint& p : points.points) report.mirroredAnchors += p.partner >= 0 ? 1 : 0;

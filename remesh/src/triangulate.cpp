@@ -4,6 +4,8 @@
 // patch, so two flooded vertices of different patches are never adjacent.
 #include "symremesh/remesh/triangulate.h"
 
+#include "symremesh/remesh/anchor_clusters.h"
+
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -46,9 +48,10 @@ VertexLabels labelVertices(const PatchMesh& mesh, const ChordSet& chords, const 
   out.distance.assign(nv, std::numeric_limits<double>::infinity());
   out.flooded.assign(nv, 1);
 
-  // Phase 1: points label themselves.
-  for (int p = 0; p < points.size(); ++p) {
-    const int v = points.points[p].vertex;
+  // Phase 1: points label their vertices (a merged anchor cluster has several).
+  for (int v = 0; v < nv; ++v) {
+    const int p = points.pointOfVertex[v];
+    if (p < 0) continue;
     out.label[v] = p;
     out.distance[v] = 0.0;
     out.flooded[v] = 0;
@@ -159,6 +162,7 @@ int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const 
     return point.partner >= 0 && point.plane == k ? point.partner : -1;
   };
   for (const Chord& chord : chords.chords) {
+    if (collapsedChord(points, chord)) continue;  // inside a merged anchor cluster: gone
     for (int side : {chord.left, chord.right}) {
       if (side < 0 || !eligible[side]) continue;
       const int k = planeOf[side];

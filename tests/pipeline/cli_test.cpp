@@ -207,6 +207,24 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_GT(wide["symmetric_proxies"].get<int>(), narrow["symmetric_proxies"].get<int>());
   EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --support-distance 0").code,
             2);
+  // --anchor-cluster reaches the meshing and the report: on this mask at 20 proxies the default
+  // merges two anchors into corresponding clusters' points, 0 none.
+  auto clustered = [&](const std::string& extra) {
+    const std::string report = path("cluster" + std::to_string(extra.size()) + ".json");
+    const Outcome s = run("--quiet remesh " + path("mask.ply") + " -o " + path("cluster.obj") +
+                          " --force --proxies 20 --iterations 10 --plane 1,0,0,0 " + extra +
+                          " --report " + report);
+    EXPECT_EQ(s.code, 0) << s.err;
+    return nlohmann::json::parse(slurp(report))["meshing"];
+  };
+  const auto merging = clustered(""), separate = clustered("--anchor-cluster 0");
+  EXPECT_EQ(merging["anchor_cluster_length"].get<double>(), 0.03);
+  EXPECT_GT(merging["merged_anchors"].get<int>(), 0);
+  EXPECT_GT(merging["mirrored_anchors"].get<int>(), separate["mirrored_anchors"].get<int>());
+  EXPECT_EQ(separate["anchor_cluster_length"].get<double>(), 0.0);
+  EXPECT_EQ(separate["merged_anchors"].get<int>(), 0);
+  EXPECT_EQ(
+      run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --anchor-cluster -1").code, 2);
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an

@@ -271,11 +271,11 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
 
 // The target on planted inputs, through the real VSA partition at 50 proxies: exactly
 // mirror-symmetric inputs with their plane (moved rigidly) give an output whose symmetry error is
-// at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6.
-// Halves tessellated differently are only symmetric where a follower patch's chords correspond
-// point for point to its lead's: 7.5e-5 and 3.5e-4 with the vertex fit (177 of 179 and 168 of 174
-// anchors paired; 2.4e-4 and 4.1e-4 without it), so the 1e-4 target is missed on seed 2 and this
-// only guards against regressions (2e-3).
+// at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6; with
+// the halves tessellated differently too, once corresponding anchor clusters merge (seeds 1 ... 60
+// at 20,480 faces: all exact, against 1 of 24 exact and 10 of 24 within 1e-4 without the merge).
+// Under the sanitizers (5,120 faces, 5 iterations) the coarser halves' junctions lie farther
+// apart and seed 2 keeps 4 anchors unpaired: 8.2e-5 there (seed 1 exact).
 TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
   const int levels = underSanitizer() ? 4 : 5;
   for (std::uint64_t seed : {1u, 2u}) {
@@ -287,11 +287,39 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
           jittered ? jitteredHalfTessellated(shape, levels, 0.3, seed) : mirrorTessellated(shape, levels), motion);
       const PlantedRemesh r = remeshPlanted(input, motion.apply(MirrorSymmetricShape::symmetryPlane()));
       EXPECT_FALSE(r.result.meshing.fellBackToInput);
-      EXPECT_LE(r.symmetryError, jittered ? 2e-3 : 1e-4);
-      if (!jittered) {
+      EXPECT_LE(r.symmetryError, 1e-4);
+      if (!jittered || !underSanitizer()) {
         EXPECT_EQ(r.mirroredFaces, 1.0);
+        EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);
       }
     }
+  }
+}
+
+// Halves tessellated differently: where four or five patches meet at one vertex on one side, the
+// other side has two junctions a few edges apart, and neither pairs. Merging corresponding
+// clusters (MeshingOptions::anchorClusterLength) pairs every anchor and makes the output an exact
+// mirror image; without it these seeds keep 1.1e-4 ... 4.0e-4 of the diagonal.
+TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
+  if (underSanitizer())
+    GTEST_SKIP() << "the 20,480-face planted cases are slow under the sanitizers";
+  for (std::uint64_t seed : {2u, 4u, 8u, 23u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const MirrorSymmetricShape shape(seed);
+    const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
+    const IndexedMesh input = transformed(jitteredHalfTessellated(shape, 5, 0.3, seed), motion);
+    const Plane plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
+    MeshingOptions off;
+    off.anchorClusterLength = 0.0;
+    const PlantedRemesh without = remeshPlanted(input, plane, off);
+    const PlantedRemesh with = remeshPlanted(input, plane);
+    EXPECT_EQ(without.result.meshing.mergedAnchors, 0);
+    EXPECT_LT(without.result.meshing.mirroredAnchors, without.result.meshing.anchors);
+    EXPECT_GT(without.symmetryError, 1e-4);
+    EXPECT_GT(with.result.meshing.mergedAnchors, 0);
+    EXPECT_EQ(with.result.meshing.mirroredAnchors, with.result.meshing.anchors);
+    EXPECT_EQ(with.mirroredFaces, 1.0);
+    EXPECT_LE(with.symmetryError, 1e-12);
   }
 }
 
@@ -316,11 +344,11 @@ TEST(RemeshSurface, SeamAHairOffThePlaneStaysExactlySymmetric) {
   EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);
 }
 
-// Halves tessellated differently: the negative side taking the positive side's patch layout
-// (MeshingOptions::mirrorLabels) lets more follower patches copy their lead's triangles, so more
-// of the output is an exact mirror image and the symmetry error drops (measured with the vertex
-// fit: 4.3e-4 -> 7.4e-5 and 4.0e-4 -> 3.4e-4 of the diagonal; mirrored faces 80 % -> 97 % and
-// 90.6 % -> 90.7 %).
+// Halves tessellated differently, without the anchor clusters (which make both settings exact
+// here): the negative side taking the positive side's patch layout (MeshingOptions::mirrorLabels)
+// lets more follower patches copy their lead's triangles, so more of the output is an exact mirror
+// image and the symmetry error drops (measured with the vertex fit: 4.3e-4 -> 7.4e-5 and 4.0e-4 ->
+// 3.4e-4 of the diagonal; mirrored faces 80 % -> 97 % and 90.6 % -> 90.7 %).
 TEST(RemeshSurface, MirroredLabelsMakeDifferentlyTessellatedHalvesMoreSymmetric) {
   const int levels = underSanitizer() ? 4 : 5;
   for (std::uint64_t seed : {1u, 2u}) {
@@ -331,6 +359,7 @@ TEST(RemeshSurface, MirroredLabelsMakeDifferentlyTessellatedHalvesMoreSymmetric)
     for (bool on : {false, true}) {
       MeshingOptions meshing;
       meshing.mirrorLabels = on;
+      meshing.anchorClusterLength = 0.0;
       const PlantedRemesh r = remeshPlanted(input, MirrorSymmetricShape::symmetryPlane(), meshing);
       error[on] = r.symmetryError;
       mirrored[on] = r.mirroredFaces;

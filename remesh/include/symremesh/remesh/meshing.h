@@ -38,6 +38,9 @@ struct MeshingOptions {
                                       // corners of exactly symmetric halves a few edges apart went
                                       // unpaired (face.obj, 50 proxies, seed 0: 172 of 180 paired,
                                       // symmetry error 6.3e-4; now 176, 4.1e-5)
+  double anchorClusterLength = 0.03;  // unpaired anchors joined by chords at most this x the
+                                      // diagonal long form clusters; corresponding clusters
+                                      // merge into one point each (anchor_clusters.h); 0 = none
   double maxDeviation = 0.05;  // a mesh vertex farther than this x the diagonal from the output
                                // marks a lost feature (an ear cut at its base): its patch gets a
                                // point there; 0 = not checked
@@ -53,6 +56,7 @@ struct MeshingOptions {
 struct MeshingReport {
   int anchors = 0;
   int mirroredAnchors = 0;         // anchors placed as exact mirror images of a partner
+  int mergedAnchors = 0;           // anchors merged into a corresponding cluster's point
   int secondaryPoints = 0;
   int flips = 0;
   int collapses = 0;               // degenerate faces removed by an edge collapse
