@@ -6,7 +6,7 @@
 //
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1]
 //          [--rows table1|beyond|all|bunny,...] [--threads 0] [--samples 100000]
-//          [--symmetrize 0] [--support-distance 0.01] [--anchor-cluster 0.03] [--seeds 1]
+//          [--symmetrize 0] [--support-distance 0.01] [--anchor-cluster 4] [--seeds 1]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -463,7 +463,7 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   if (o.supportDistance)
     s << "; ours with the mirror support distance " << *o.supportDistance << " of the diagonal";
   if (o.anchorCluster != MeshingOptions{}.anchorClusterLength)
-    s << "; ours with anchor clusters up to " << o.anchorCluster << " of the diagonal";
+    s << "; ours with anchor clusters up to " << o.anchorCluster << " x the mean edge length";
   s << "\n\n";
 
   // Timing table.
@@ -608,10 +608,10 @@ int main(int argc, char** argv) {
                  "(given: instead of detection's per-face support)")
       ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--anchor-cluster", o.anchorCluster,
-                 "ours: corresponding anchor clusters joined by boundaries up to this x the "
-                 "diagonal merge (0 = off)")
+                 "ours: corresponding anchor clusters joined by boundaries up to this x the mean "
+                 "edge length merge (0 = off)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   app.add_option("--proxies", o.proxies,

@@ -77,9 +77,9 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
                   "secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
       ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
   cmd->add_option("--anchor-cluster", m.anchorClusterLength,
-                  "unpaired anchors joined by boundaries at most this x the bbox diagonal long "
+                  "unpaired anchors joined by boundaries at most this x the mean edge length long "
                   "merge with a corresponding cluster across a plane into one point (0 = off)")
-      ->check(CLI::Range(0.0, 0.5))
+      ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   cmd->add_option("--max-deviation", m.maxDeviation,
                   "a mesh vertex farther than this x the bbox diagonal from the output gets a point (0 = unchecked)")

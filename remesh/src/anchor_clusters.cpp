@@ -3,12 +3,18 @@
 #include "symremesh/remesh/anchor_clusters.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
 
 namespace symremesh {
 namespace {
+
+// Longest cluster chord as a fraction of the mean patch size sqrt(area / patches). Planted halves
+// tessellated differently at 50 proxies need 0.3 (seeds 1 ... 30 exact); at 0.03 of the diagonal
+// instead, the decimated Max Planck at 600 proxies (patches 0.033 of the diagonal) lost 8 % RMSD.
+constexpr double kPatchFraction = 0.4;
 
 int findRoot(std::vector<int>& parent, int a) {
   while (parent[a] != a) a = parent[a] = parent[parent[a]];
@@ -28,12 +34,24 @@ struct Cluster {
 int mergeAnchorClusters(const PatchMesh& mesh, const ChordSet& chords, MeshPoints& points,
                         double clusterLength, double matchDistance) {
   const int n = points.size();
+  // The length scale: the mean edge length (a junction split by a different tessellation lies
+  // a few edges apart), at most a fraction of the mean patch size and the match distance.
+  double edges = 0.0, area = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.positions[t[0]];
+    area += 0.5 * (mesh.positions[t[1]] - a).cross(mesh.positions[t[2]] - a).norm();
+    for (int k = 0; k < 3; ++k)
+      edges += (mesh.positions[t[k]] - mesh.positions[t[(k + 1) % 3]]).norm();
+  }
+  const double meanEdge = edges / std::max(3.0 * mesh.numFaces(), 1.0);
+  const double patchSize = std::sqrt(area / std::max<std::size_t>(mesh.patches.size(), 1));
+  const double length = std::min(
+      {clusterLength * meanEdge, kPatchFraction * patchSize, matchDistance * mesh.diagonal});
   // Phase 1: clusters of unpaired anchors joined by short chords.
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   // Short: its ends close, and not winding far away in between (a jagged boundary's arc is
   // several times its span). A closed chord (an island's rim) is never short.
-  const double length = clusterLength * mesh.diagonal;
   auto isShort = [&](const Chord& chord) {
     const double span =
         (mesh.positions[chord.path.front()] - mesh.positions[chord.path.back()]).norm();

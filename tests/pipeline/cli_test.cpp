@@ -218,7 +218,7 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
     return nlohmann::json::parse(slurp(report))["meshing"];
   };
   const auto merging = clustered(""), separate = clustered("--anchor-cluster 0");
-  EXPECT_EQ(merging["anchor_cluster_length"].get<double>(), 0.03);
+  EXPECT_EQ(merging["anchor_cluster_length"].get<double>(), 4.0);
   EXPECT_GT(merging["merged_anchors"].get<int>(), 0);
   EXPECT_GT(merging["mirrored_anchors"].get<int>(), separate["mirrored_anchors"].get<int>());
   EXPECT_EQ(separate["anchor_cluster_length"].get<double>(), 0.0);
