@@ -55,9 +55,10 @@ void MeshingOptions::validate() const {
   fit.validate();
 }
 
-MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
-                          const ProgressCallback& progress) {
-  options.validate();
+namespace {
+
+MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options,
+                       const ProgressCallback& progress) {
   MeshingResult result;
   MeshingReport& report = result.report;
   StageClock clock(report.timings);
@@ -191,6 +192,36 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     result.mesh = outputMesh(points, dual);
   }
   reportProgress(progress, "meshing", 1.0);
+  return result;
+}
+
+}  // namespace
+
+MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
+                          const ProgressCallback& progress) {
+  options.validate();
+  MeshingResult result = meshOnce(partition, options, progress);
+  // A merged anchor cluster the repair cannot mend (two ShapeNet soups of 152 and 251 components
+  // at 100 proxies: a non-manifold vertex left) must not cost the simplification: mesh again
+  // without the clusters.
+  if (result.report.fellBackToInput && result.report.mergedAnchors > 0) {
+    MeshingOptions separate = options;
+    separate.anchorClusterLength = 0.0;
+    MeshingResult retry = meshOnce(partition, separate, progress);
+    if (!retry.report.fellBackToInput) {
+      double first = 0.0;
+      for (const StageTiming& t : result.report.timings) first += t.seconds;
+      retry.report.timings.insert(retry.report.timings.begin(),
+                                  {"meshing: attempt with anchor clusters", first});
+      retry.report.notes.insert(retry.report.notes.begin(),
+                                "the repair did not converge with merged anchor clusters (merged "
+                                "anchors: " +
+                                    std::to_string(result.report.mergedAnchors) +
+                                    "): meshed again without them");
+      retry.report.clustersDropped = true;
+      result = std::move(retry);
+    }
+  }
   return result;
 }
 

@@ -246,6 +246,24 @@ TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
   }
 }
 
+// A soup of 251 components whose repair did not converge with its merged anchor clusters (a
+// non-manifold vertex left; 2026-12-16): the meshing runs again without them, and says so.
+TEST_F(Cli, ASoupWhoseClustersBreakTheRepairIsMeshedWithoutThem) {
+  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
+  SYMREMESH_REQUIRE_SHARED_MESH(soup, "shapenet/1a8c91b4803b3470f9c75ffd2648d7cd.obj");
+  const Outcome o = run("--quiet run " + soup + " -o " + path("soup.ply") +
+                        " --proxies 100 --report " + path("soup.json"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto report = nlohmann::json::parse(slurp(path("soup.json")));
+  EXPECT_TRUE(report["meshing"]["anchor_clusters_dropped"].get<bool>());
+  EXPECT_EQ(report["meshing"]["merged_anchors"].get<int>(), 0);
+  EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
+  EXPECT_FALSE(report["meshing"]["fell_back_to_input"].get<bool>());
+  EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
+  EXPECT_LT(report["evaluate"]["result"]["faces"].get<int>(),
+            report["evaluate"]["original"]["faces"].get<int>());
+}
+
 TEST_F(Cli, BatchProcessesAFolderAndSkipsFailures) {
   fs::create_directories(path("in"));
   fs::create_directories(path("out"));

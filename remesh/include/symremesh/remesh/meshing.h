@@ -60,6 +60,8 @@ struct MeshingReport {
   int anchors = 0;
   int mirroredAnchors = 0;         // anchors placed as exact mirror images of a partner
   int mergedAnchors = 0;           // anchors merged into a corresponding cluster's point
+  bool clustersDropped = false;    // the repair failed with the merged clusters: meshed again
+                                   // without them (mergedAnchors is then 0)
   int secondaryPoints = 0;
   int flips = 0;
   int collapses = 0;               // degenerate faces removed by an edge collapse
