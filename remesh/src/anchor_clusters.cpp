@@ -14,6 +14,8 @@ namespace {
 // Longest cluster chord as a fraction of the mean patch size sqrt(area / patches). Planted halves
 // tessellated differently at 50 proxies need 0.3 (seeds 1 ... 30 exact); at 0.03 of the diagonal
 // instead, the decimated Max Planck at 600 proxies (patches 0.033 of the diagonal) lost 8 % RMSD.
+// Not capped by the match distance: 5,120-face halves (edges 0.02 of the diagonal) then had 22
+// of seeds 1 ... 30 within 1e-4, now 27.
 constexpr double kPatchFraction = 0.4;
 
 int findRoot(std::vector<int>& parent, int a) {
@@ -35,7 +37,7 @@ int mergeAnchorClusters(const PatchMesh& mesh, const ChordSet& chords, MeshPoint
                         double clusterLength, double matchDistance) {
   const int n = points.size();
   // The length scale: the mean edge length (a junction split by a different tessellation lies
-  // a few edges apart), at most a fraction of the mean patch size and the match distance.
+  // a few edges apart), at most a fraction of the mean patch size.
   double edges = 0.0, area = 0.0;
   for (const auto& t : mesh.triangles) {
     const Vec3& a = mesh.positions[t[0]];
@@ -45,8 +47,7 @@ int mergeAnchorClusters(const PatchMesh& mesh, const ChordSet& chords, MeshPoint
   }
   const double meanEdge = edges / std::max(3.0 * mesh.numFaces(), 1.0);
   const double patchSize = std::sqrt(area / std::max<std::size_t>(mesh.patches.size(), 1));
-  const double length = std::min(
-      {clusterLength * meanEdge, kPatchFraction * patchSize, matchDistance * mesh.diagonal});
+  const double length = std::min(clusterLength * meanEdge, kPatchFraction * patchSize);
   // Phase 1: clusters of unpaired anchors joined by short chords.
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);

@@ -38,12 +38,12 @@ struct MeshingOptions {
                                       // corners of exactly symmetric halves a few edges apart went
                                       // unpaired (face.obj, 50 proxies, seed 0: 172 of 180 paired,
                                       // symmetry error 6.3e-4; now 176, 4.1e-5)
-  double anchorClusterLength = 4.0;  // unpaired anchors joined by chords at most this x the mean
-                                     // edge length long (and at most 0.4 x the mean patch size
-                                     // and anchorMatchDistance) form clusters; corresponding
-                                     // clusters merge into one point each (anchor_clusters.h).
-                                     // Planted halves tessellated differently, 50 proxies: seeds
-                                     // 1 ... 60 exact (10 of 24 within 1e-4 without); 0 = none
+  double anchorClusterLength = 4.0;   // unpaired anchors joined by chords at most this x the mean
+                                      // edge length long (and at most 0.4 x the mean patch size)
+                                      // form clusters; corresponding clusters merge into one point
+                                      // each (anchor_clusters.h). Planted halves tessellated
+                                      // differently, 50 proxies: seeds 1 ... 60 exact (10 of 24
+                                      // within 1e-4 without); 0 = none
   double maxDeviation = 0.05;  // a mesh vertex farther than this x the diagonal from the output
                                // marks a lost feature (an ear cut at its base): its patch gets a
                                // point there; 0 = not checked
