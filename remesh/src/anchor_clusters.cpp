@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <utility>
 
 namespace symremesh {
 namespace {
@@ -58,22 +59,24 @@ int mergeAnchorClusters(const PatchMesh& mesh, const ChordSet& chords, MeshPoint
         (mesh.positions[chord.path.front()] - mesh.positions[chord.path.back()]).norm();
     return !chord.closed() && span <= length && chord.arc.back() <= 2.0 * length;
   };
-  for (const Chord& chord : chords.chords) {
+  // The two end points of a chord between two different unpaired anchors, or -1s.
+  auto unpairedEnds = [&](const Chord& chord) {
     const int a = points.pointOfVertex[chord.path.front()];
     const int b = points.pointOfVertex[chord.path.back()];
-    if (a < 0 || b < 0 || a == b || points.points[a].partner >= 0 || points.points[b].partner >= 0)
-      continue;
-    if (isShort(chord)) parent[findRoot(parent, a)] = findRoot(parent, b);
+    const bool both =
+        a >= 0 && b >= 0 && a != b && points.points[a].partner < 0 && points.points[b].partner < 0;
+    return both ? std::make_pair(a, b) : std::make_pair(-1, -1);
+  };
+  for (const Chord& chord : chords.chords) {
+    const auto [a, b] = unpairedEnds(chord);
+    if (a >= 0 && isShort(chord)) parent[findRoot(parent, a)] = findRoot(parent, b);
   }
   std::vector<Cluster> clusters;
   std::vector<int> clusterOfRoot(n, -1);
   std::vector<char> loose(n, 0);  // per root: a long chord joins two of its members
   for (const Chord& chord : chords.chords) {
-    const int a = points.pointOfVertex[chord.path.front()];
-    const int b = points.pointOfVertex[chord.path.back()];
-    if (a < 0 || b < 0 || a == b || points.points[a].partner >= 0 || points.points[b].partner >= 0)
-      continue;
-    if (findRoot(parent, a) == findRoot(parent, b) && !isShort(chord))
+    const auto [a, b] = unpairedEnds(chord);
+    if (a >= 0 && findRoot(parent, a) == findRoot(parent, b) && !isShort(chord))
       loose[findRoot(parent, a)] = 1;
   }
   for (int p = 0; p < n; ++p) {

@@ -201,9 +201,9 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
                           const ProgressCallback& progress) {
   options.validate();
   MeshingResult result = meshOnce(partition, options, progress);
-  // A merged anchor cluster the repair cannot mend (two ShapeNet soups of 152 and 251 components
-  // at 100 proxies: a non-manifold vertex left) must not cost the simplification: mesh again
-  // without the clusters.
+  // A merged anchor cluster the repair cannot mend must not cost the simplification: mesh again
+  // without the clusters (5 of the 40 ShapeNet soups at 100 proxies, 2 of which fell back to the
+  // input without this retry, a non-manifold vertex left).
   if (result.report.fellBackToInput && result.report.mergedAnchors > 0) {
     MeshingOptions separate = options;
     separate.anchorClusterLength = 0.0;
