@@ -299,7 +299,7 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
 // Halves tessellated differently: where four or five patches meet at one vertex on one side, the
 // other side has two junctions a few edges apart, and neither pairs. Merging corresponding
 // clusters (MeshingOptions::anchorClusterLength) pairs every anchor and makes the output an exact
-// mirror image; without it these seeds keep 1.1e-4 ... 4.0e-4 of the diagonal.
+// mirror image; without it these seeds keep 2.5e-4 ... 3.5e-4 of the diagonal.
 TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
   if (underSanitizer())
     GTEST_SKIP() << "the 20,480-face planted cases are slow under the sanitizers";
