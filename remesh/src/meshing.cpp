@@ -213,11 +213,10 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
       for (const StageTiming& t : result.report.timings) first += t.seconds;
       retry.report.timings.insert(retry.report.timings.begin(),
                                   {"meshing: attempt with anchor clusters", first});
-      retry.report.notes.insert(retry.report.notes.begin(),
-                                "the repair did not converge with merged anchor clusters (merged "
-                                "anchors: " +
-                                    std::to_string(result.report.mergedAnchors) +
-                                    "): meshed again without them");
+      const std::string note = "the repair did not converge with " +
+                               std::to_string(result.report.mergedAnchors) +
+                               " anchors merged into clusters: meshed again without them";
+      retry.report.notes.insert(retry.report.notes.begin(), note);
       retry.report.clustersDropped = true;
       result = std::move(retry);
     }
