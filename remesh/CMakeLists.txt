@@ -15,6 +15,7 @@ set(SYMREMESH_MESHING_SOURCES
   src/chords.cpp
   src/triangulate.cpp
   src/edge_flips.cpp
+  src/edge_removal.cpp
   src/face_intersections.cpp
   src/mesh_validity.cpp
   src/vertex_fit.cpp

@@ -81,6 +81,12 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
                   "merge with a corresponding cluster across a plane into one point (0 = off)")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
+  cmd->add_option(
+         "--needle-angle", m.needleAngle,
+         "edge removal: collapse an edge shorter than sin(this angle, degrees) x the other "
+         "two edges of its triangle where the output stays valid and symmetric (0 = off)")
+      ->check(CLI::Range(0.0, 30.0))
+      ->capture_default_str();
   cmd->add_option("--max-deviation", m.maxDeviation,
                   "a mesh vertex farther than this x the bbox diagonal from the output gets a point (0 = unchecked)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();

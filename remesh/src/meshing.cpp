@@ -8,6 +8,7 @@
 #include "symremesh/remesh/anchors.h"
 #include "symremesh/remesh/chords.h"
 #include "symremesh/remesh/edge_flips.h"
+#include "symremesh/remesh/edge_removal.h"
 #include "symremesh/remesh/face_intersections.h"
 #include "symremesh/remesh/mesh_validity.h"
 #include "symremesh/remesh/patch_mesh.h"
@@ -24,6 +25,7 @@ namespace symremesh {
 namespace {
 
 constexpr int kDeviationRounds = 8;  // refinement rounds spent on lost features at most
+constexpr int kEdgeRemovalAttempts = 4;  // edge removals tried, freezing what broke the last one
 
 SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
   IndexedMesh out;
@@ -48,6 +50,8 @@ void MeshingOptions::validate() const {
   if (!(chordError > 0.0)) throw UsageError("meshing: chordError must be > 0");
   if (!(anchorMatchDistance >= 0.0)) throw UsageError("meshing: anchorMatchDistance must be >= 0");
   if (!(anchorClusterLength >= 0.0)) throw UsageError("meshing: anchorClusterLength must be >= 0");
+  if (!(needleAngle >= 0.0 && needleAngle <= 30.0))
+    throw UsageError("meshing: needleAngle must be in [0, 30] degrees");
   if (!(minPatchFraction >= 0.0 && minPatchFraction < 1.0))
     throw UsageError("meshing: minPatchFraction must be in [0, 1)");
   if (maxRepairRounds < 0) throw UsageError("meshing: maxRepairRounds must be >= 0");
@@ -56,6 +60,39 @@ void MeshingOptions::validate() const {
 }
 
 namespace {
+
+// Edge removal on a valid dual, checked: the points of what a removal broke are frozen and the
+// removal runs again from the valid dual, a few times, then not at all.
+void removeNeedles(const PatchMesh& mesh, const ChordSet& chords, const MeshPoints& points,
+                   const MeshingOptions& options, bool checkIntersections, double maxDeviation,
+                   DualMesh& dual, MeshingReport& report) {
+  const DualMesh before = dual;
+  std::vector<char> frozen(points.size(), 0);
+  ValidityCheck check;
+  for (int attempt = 0; attempt < kEdgeRemovalAttempts; ++attempt) {
+    dual = before;
+    const EdgeRemovalReport removal = removeNeedleEdges(
+        mesh, points, options.needleAngle, options.chordError * mesh.diagonal, frozen, dual);
+    if (removal.removed == 0) return;
+    check = checkDualMesh(mesh, chords, points, dual, checkIntersections, maxDeviation);
+    if (check.valid()) {
+      report.removedEdges = removal.removed;
+      report.mirroredRemovals = removal.mirroredPairs;
+      report.needlesLeft = removal.left;
+      return;
+    }
+    std::vector<char> bad(points.size(), 0);
+    for (int p : check.badPoints) bad[p] = 1;
+    for (int p : check.intersectingPoints) bad[p] = 1;
+    int newlyFrozen = 0;
+    for (int p = 0; p < points.size(); ++p)
+      if (bad[dual.resolve(p)] && !frozen[p]) frozen[p] = 1, ++newlyFrozen;
+    if (newlyFrozen == 0) break;
+  }
+  dual = before;
+  report.edgeRemovalUndone = true;
+  report.notes.push_back("edge removal undone, it broke the output: " + check.summary());
+}
 
 MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options,
                        const ProgressCallback& progress) {
@@ -155,16 +192,25 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
     }
     reportProgress(progress, "meshing", 0.3 + 0.6 * round / (options.maxRepairRounds + 1.0));
   }
+  bool deviationExcused = false;
   if (!report.valid && !report.fellBackToInput && lastValid) {
     points = std::move(lastValid->first);
     dual = std::move(lastValid->second);
     report.valid = true;
+    deviationExcused = true;
     report.notes.push_back("some patches stay farther than maxDeviation from the input");
   }
   report.repairsAddedPoints = repair.addedPoints;
   report.repairsRetriangulated = repair.retriangulated;
   report.fullFallbacks = repair.fullFallbacks;
   clock.lap("meshing: triangulate and repair");
+
+  // Phase 3b: edge removal of the needles.
+  if (report.valid && !report.fellBackToInput && options.needleAngle > 0.0) {
+    removeNeedles(mesh, chords, points, options, checkIntersections,
+                  deviationExcused ? 0.0 : options.maxDeviation, dual, report);
+    clock.lap("meshing: edge removal");
+  }
 
   // Phase 4: the vertex fit, each step vetted by the geometric checks (degenerate faces, and
   // self-intersections where they are checked).

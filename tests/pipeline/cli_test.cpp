@@ -225,6 +225,16 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_EQ(separate["merged_anchors"].get<int>(), 0);
   EXPECT_EQ(
       run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --anchor-cluster -1").code, 2);
+  // --needle-angle reaches the edge removal and the report: the default removes needle edges, 0
+  // none, and above 30 degrees is refused.
+  const auto kept = clustered("--needle-angle 0");
+  EXPECT_EQ(merging["needle_angle"].get<double>(), 10.0);
+  EXPECT_GT(merging["removed_edges"].get<int>(), 0);
+  EXPECT_FALSE(merging["edge_removal_undone"].get<bool>());
+  EXPECT_EQ(kept["needle_angle"].get<double>(), 0.0);
+  EXPECT_EQ(kept["removed_edges"].get<int>(), 0);
+  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --needle-angle 31").code,
+            2);
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an

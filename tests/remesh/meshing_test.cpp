@@ -311,6 +311,7 @@ TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
     const Plane plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
     MeshingOptions off;
     off.anchorClusterLength = 0.0;
+    off.needleAngle = 0.0;  // the edge removal takes some of the unpaired needles (seed 4: 7.9e-5)
     const PlantedRemesh without = remeshPlanted(input, plane, off);
     const PlantedRemesh with = remeshPlanted(input, plane);
     EXPECT_EQ(without.result.meshing.mergedAnchors, 0);
@@ -320,6 +321,52 @@ TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
     EXPECT_EQ(with.result.meshing.mirroredAnchors, with.result.meshing.anchors);
     EXPECT_EQ(with.mirroredFaces, 1.0);
     EXPECT_LE(with.symmetryError, 1e-12);
+  }
+}
+
+// The edge removal on planted inputs whose halves are tessellated differently (the fit off, so
+// the angles are the dual's): fewer faces and fewer needles (a smallest angle below 10 degrees),
+// mirrored collapses, and the output still an exact mirror image. Seeds 1, 2: 352 -> 340 and
+// 340 -> 332 faces, 14 -> 2 and 10 -> 6 needles, 3 and 2 mirrored pairs removed.
+TEST(RemeshSurface, EdgeRemovalTakesNeedlesAndKeepsTheMirror) {
+  const int levels = underSanitizer() ? 4 : 5;
+  auto needles = [](const SurfaceMesh& output) {
+    const IndexedMesh m = toIndexedMesh(output);
+    int count = 0;
+    for (const auto& t : m.triangles) {
+      double smallest = 3.2;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 u = m.positions[t[(k + 1) % 3]] - m.positions[t[k]];
+        const Vec3 w = m.positions[t[(k + 2) % 3]] - m.positions[t[k]];
+        smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
+      }
+      count += smallest < 10.0 * 3.14159265358979323846 / 180.0 ? 1 : 0;
+    }
+    return count;
+  };
+  for (std::uint64_t seed : {1u, 2u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const MirrorSymmetricShape shape(seed);
+    const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
+    const IndexedMesh input =
+        transformed(jitteredHalfTessellated(shape, levels, 0.3, seed), motion);
+    const Plane plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
+    MeshingOptions removing, keeping;
+    removing.fit.iterations = keeping.fit.iterations = 0;
+    keeping.needleAngle = 0.0;
+    const PlantedRemesh with = remeshPlanted(input, plane, removing);
+    const PlantedRemesh without = remeshPlanted(input, plane, keeping);
+    EXPECT_EQ(without.result.meshing.removedEdges, 0);
+    EXPECT_GT(with.result.meshing.removedEdges, 0);
+    EXPECT_GT(with.result.meshing.mirroredRemovals, 0);
+    EXPECT_FALSE(with.result.meshing.edgeRemovalUndone);
+    EXPECT_LT(with.result.mesh.number_of_faces(), without.result.mesh.number_of_faces());
+    EXPECT_LT(needles(with.result.mesh), needles(without.result.mesh));
+    EXPECT_LE(with.symmetryError, 1e-4);
+    if (!underSanitizer()) {
+      EXPECT_EQ(with.mirroredFaces, 1.0);
+      EXPECT_LE(with.symmetryError, 1e-12);
+    }
   }
 }
 

@@ -21,6 +21,10 @@ struct MeshingOptions {
                                // CGAL's partition: 406 faces, RMSD 1.12e-2; now 230, 8.8e-3)
   bool dihedralWeight = true;  // weight the split distance by sin of the dihedral angle
   bool flipEdges = true;       // per-proxy edge flips after the dual triangulation
+  double needleAngle = 10.0;   // edge removal (edge_removal.h): an edge shorter than sin(this
+                               // angle, degrees) x the other two edges of a face of the valid
+                               // dual collapses, with its mirror image, where the output stays
+                               // valid; 0 = off
   bool planeAnchors = false;   // every split vertex on a plane between two patches becomes an
                                // anchor (§3.5). Off: the chord along the plane already lies in
                                // it and its points are their own mirror images; on, the dense
@@ -65,6 +69,10 @@ struct MeshingReport {
   int secondaryPoints = 0;
   int flips = 0;
   int collapses = 0;               // degenerate faces removed by an edge collapse
+  int removedEdges = 0;            // needle edges removed (points merged) by the edge removal
+  int mirroredRemovals = 0;        // of them, pairs removed together with their mirror image
+  int needlesLeft = 0;             // needle edges the removal left (its conditions failed)
+  bool edgeRemovalUndone = false;  // the removal made the output invalid: it was undone
   int repairsAddedPoints = 0;      // points added by the validity repair
   int repairsRetriangulated = 0;   // proxies re-triangulated by the validity repair
   int repairRounds = 0;            // rounds of check + repair until the output was valid
