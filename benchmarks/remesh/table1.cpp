@@ -6,7 +6,8 @@
 //
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1]
 //          [--rows table1|beyond|all|bunny,...] [--threads 0] [--samples 100000]
-//          [--symmetrize 0] [--support-distance 0.01] [--anchor-cluster 4] [--seeds 1]
+//          [--symmetrize 0] [--support-distance 0.01] [--anchor-cluster 4] [--needle-angle 10]
+//          [--seeds 1]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -183,6 +184,7 @@ struct BenchOptions {
   // Ours: how far a mirror image may lie; given, it replaces detection's per-face support.
   std::optional<double> supportDistance;
   double anchorCluster = MeshingOptions{}.anchorClusterLength;  // ours (meshing.h)
+  double needleAngle = MeshingOptions{}.needleAngle;            // ours (meshing.h)
   int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the targets)
 };
 
@@ -267,6 +269,7 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.convergence = 0.0;
   remesh.meshing.fit.symmetryWeight = o.symmetrize;
   remesh.meshing.anchorClusterLength = o.anchorCluster;
+  remesh.meshing.needleAngle = o.needleAngle;
   if (o.supportDistance) {
     remesh.partition.supportDistance = *o.supportDistance;
     remesh.partition.supportFromPlanes = false;
@@ -464,6 +467,8 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
     s << "; ours with the mirror support distance " << *o.supportDistance << " of the diagonal";
   if (o.anchorCluster != MeshingOptions{}.anchorClusterLength)
     s << "; ours with anchor clusters up to " << o.anchorCluster << " x the mean edge length";
+  if (o.needleAngle != MeshingOptions{}.needleAngle)
+    s << "; ours removing needle edges below " << o.needleAngle << " degrees";
   s << "\n\n";
 
   // Timing table.
@@ -612,6 +617,11 @@ int main(int argc, char** argv) {
                  "edge length merge (0 = off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--needle-angle", o.needleAngle,
+                 "ours: edge removal of needles whose short edge is below sin(this angle) x the "
+                 "others (degrees, 0 = off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 30.0));
   app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   app.add_option("--proxies", o.proxies,

@@ -8,7 +8,8 @@
 // A collapse is made only when
 // - the link condition holds (the mesh stays a 2-manifold of the same topology) and a border
 //   point stays on the border;
-// - no changed face turns by more than kMaxNormalTurn or comes out a worse needle than it was;
+// - no changed face degenerates or turns by more than 45 degrees, and the smallest angle of the
+//   faces around the two points grows;
 // - the edge is at most `maxLength` long (the chord tolerance: the surface moves at most that);
 // - the mirror image of the edge collapses with it, where the end point has a partner: the two
 //   collapses are made together or not at all, so one proxy cannot break its mirror's topology.
