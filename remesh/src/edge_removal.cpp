@@ -277,6 +277,9 @@ EdgeRemovalReport removeNeedleEdges(const PatchMesh& mesh, const MeshPoints& poi
         const int goneImage = points.points[gone].partner, keepImage = points.points[keep].partner;
         mirrored = goneImage >= 0 && goneImage != gone;
         if (selfImage(gone) && !selfImage(keep)) continue;
+        // Paired (or on a plane): the other end must map by the same plane, or the image of the
+        // collapse is another one.
+        if (goneImage >= 0 && points.points[keep].plane != points.points[gone].plane) continue;
         if (mirrored &&
             (keepImage < 0 || goneImage == keep || dual.mergedInto[goneImage] >= 0 ||
              dual.mergedInto[keepImage] >= 0 || editor.edgeFaces(goneImage, keepImage) == 0))

@@ -131,6 +131,20 @@ TEST(EdgeRemoval, MirroredNeedlesCollapseTogether) {
   EXPECT_EQ(sortedFaces(d.dual), sortedFaces(icosahedron(true).dual));
 }
 
+// Ends paired by different planes: the image of the collapse under the removed point's plane is
+// not the partners' collapse, so the needle stays.
+TEST(EdgeRemoval, EndsPairedByDifferentPlanesStay) {
+  Dual d = icosahedron(true);
+  const int p = splitEdge(d, 1, 9, 0.02), q = splitEdge(d, 0, 11, 0.02);
+  d.points.pair(p, q, 0);
+  d.mesh.planes.push_back(Plane(Vec3::UnitY(), 0.0));
+  d.points.pair(0, 1, 1);  // as if 0 and 1 corresponded by another plane
+  const EdgeRemovalReport report = removeNeedleEdges(d.mesh, d.points, 10.0, 1.0, {}, d.dual);
+  EXPECT_EQ(d.dual.resolve(p), p);
+  EXPECT_EQ(d.dual.resolve(q), q);
+  EXPECT_EQ(report.removed, 0);
+}
+
 // A needle whose point has a partner without the mirror edge stays: one side alone would break
 // the other's topology.
 TEST(EdgeRemoval, ANeedleWithoutItsMirrorImageStays) {
