@@ -253,8 +253,8 @@ EdgeRemovalReport removeNeedleEdges(const PatchMesh& mesh, const MeshPoints& poi
       for (int k = 0; k < 3; ++k) {
         const int a = t[k], b = t[(k + 1) % 3];
         if (!isNeedleEdge(a, b, t)) continue;
-        const auto [ra, rb] = std::minmax(points.rank(a), points.rank(b));
-        candidates.insert({ra, rb, std::min(a, b), std::max(a, b)});
+        const int ra = points.rank(a), rb = points.rank(b);  // (minmax of temporaries dangles)
+        candidates.insert({std::min(ra, rb), std::max(ra, rb), std::min(a, b), std::max(a, b)});
       }
     }
     int removedThisPass = 0;
