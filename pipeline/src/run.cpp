@@ -256,6 +256,7 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                          {"flips", m.flips},
                          {"needle_angle", o.remeshOptions.meshing.needleAngle},
                          {"removed_edges", m.removedEdges},
+                         {"removed_after_fit", m.removedAfterFit},
                          {"mirrored_removals", m.mirroredRemovals},
                          {"needles_left", m.needlesLeft},
                          {"edge_removal_undone", m.edgeRemovalUndone},

@@ -73,11 +73,14 @@ void removeNeedles(const PatchMesh& mesh, const ChordSet& chords, const MeshPoin
     dual = before;
     const EdgeRemovalReport removal = removeNeedleEdges(
         mesh, points, options.needleAngle, options.chordError * mesh.diagonal, frozen, dual);
-    if (removal.removed == 0) return;
+    if (removal.removed == 0) {
+      report.needlesLeft = removal.left;
+      return;
+    }
     check = checkDualMesh(mesh, chords, points, dual, checkIntersections, maxDeviation);
     if (check.valid()) {
-      report.removedEdges = removal.removed;
-      report.mirroredRemovals = removal.mirroredPairs;
+      report.removedEdges += removal.removed;
+      report.mirroredRemovals += removal.mirroredPairs;
       report.needlesLeft = removal.left;
       return;
     }
@@ -213,22 +216,47 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
   }
 
   // Phase 4: the vertex fit, each step vetted by the geometric checks (degenerate faces, and
-  // self-intersections where they are checked).
+  // self-intersections where they are checked); then the edge removal once more, on the needles
+  // the fit made, and one more fit step if it removed any.
   if (report.valid && !report.fellBackToInput && options.fit.iterations > 0) {
     std::vector<Vec3> positions(points.size());
     for (int p = 0; p < points.size(); ++p) positions[p] = points.points[p].position;
     const std::unique_ptr<VertexFitTarget> surface = fitTarget.get();
-    MeshPoints trial = points;
-    // Moves keep the connectivity, so only the geometric checks can fail; a retry moves a few
-    // groups back, so the intersection test re-tests only their faces.
-    IncrementalIntersections intersections(dual.faces);
-    const BrokenVertices broken = [&](const std::vector<Vec3>& candidate) {
-      for (int p = 0; p < trial.size(); ++p) trial.points[p].position = candidate[p];
-      return geometricDefectPoints(trial, dual, mesh.diagonal, checkIntersections ? &intersections : nullptr);
+    auto fit = [&](int iterations) {
+      MeshPoints trial = points;
+      // Moves keep the connectivity, so only the geometric checks can fail; a retry moves a few
+      // groups back, so the intersection test re-tests only their faces.
+      IncrementalIntersections intersections(dual.faces);
+      const BrokenVertices broken = [&](const std::vector<Vec3>& candidate) {
+        for (int p = 0; p < trial.size(); ++p) trial.points[p].position = candidate[p];
+        return geometricDefectPoints(trial, dual, mesh.diagonal,
+                                     checkIntersections ? &intersections : nullptr);
+      };
+      VertexFitOptions steps = options.fit;
+      steps.iterations = iterations;
+      const VertexFitReport r =
+          fitVertexPositions(*surface, mesh.planes, dual.faces, positions, steps, broken);
+      for (int p = 0; p < points.size(); ++p) points.points[p].position = positions[p];
+      return r;
     };
-    report.fit = fitVertexPositions(*surface, mesh.planes, dual.faces, positions, options.fit, broken);
-    for (int p = 0; p < points.size(); ++p) points.points[p].position = positions[p];
+    report.fit = fit(options.fit.iterations);
     clock.lap("meshing: vertex fit");
+    if (options.needleAngle > 0.0) {
+      const int before = report.removedEdges;
+      removeNeedles(mesh, chords, points, options, checkIntersections,
+                    deviationExcused ? 0.0 : options.maxDeviation, dual, report);
+      report.removedAfterFit = report.removedEdges - before;
+      if (report.removedAfterFit > 0) {
+        const VertexFitReport again = fit(1);
+        report.fit.steps += again.steps;
+        report.fit.halvedMoves += again.halvedMoves;
+        if (again.steps > 0) {
+          report.fit.objectiveAfter = again.objectiveAfter;
+          report.fit.symmetryAfter = again.symmetryAfter;
+        }
+      }
+      clock.lap("meshing: edge removal after the fit");
+    }
   }
 
   // Phase 5: the output mesh.

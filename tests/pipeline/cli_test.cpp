@@ -230,6 +230,7 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   const auto kept = clustered("--needle-angle 0");
   EXPECT_EQ(merging["needle_angle"].get<double>(), 10.0);
   EXPECT_GT(merging["removed_edges"].get<int>(), 0);
+  EXPECT_LE(merging["removed_after_fit"].get<int>(), merging["removed_edges"].get<int>());
   EXPECT_FALSE(merging["edge_removal_undone"].get<bool>());
   EXPECT_EQ(kept["needle_angle"].get<double>(), 0.0);
   EXPECT_EQ(kept["removed_edges"].get<int>(), 0);

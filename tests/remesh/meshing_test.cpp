@@ -344,6 +344,7 @@ TEST(RemeshSurface, EdgeRemovalTakesNeedlesAndKeepsTheMirror) {
     }
     return count;
   };
+  int afterFit = 0;
   for (std::uint64_t seed : {1u, 2u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     const MirrorSymmetricShape shape(seed);
@@ -367,7 +368,13 @@ TEST(RemeshSurface, EdgeRemovalTakesNeedlesAndKeepsTheMirror) {
       EXPECT_EQ(with.mirroredFaces, 1.0);
       EXPECT_LE(with.symmetryError, 1e-12);
     }
+    // With the fit (the defaults), the pass after it takes the needles the fit made, mirrored.
+    const PlantedRemesh fitted = remeshPlanted(input, plane);
+    afterFit += fitted.result.meshing.removedAfterFit;
+    EXPECT_FALSE(fitted.result.meshing.edgeRemovalUndone);
+    if (!underSanitizer()) EXPECT_LE(fitted.symmetryError, 1e-12);
   }
+  EXPECT_GT(afterFit, 0);
 }
 
 // A mirror-for-mirror tessellation whose seam vertices sit a hair (1e-3 of an edge) off the plane,

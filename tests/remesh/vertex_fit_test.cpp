@@ -186,7 +186,10 @@ TEST(VertexFit, InRemeshLowersTheRmsdAndKeepsTheOutputExactlySymmetric) {
   expectValidOutput(blob, fitted.mesh);
   EXPECT_GT(fitted.meshing.fit.steps, 0);
   EXPECT_EQ(planar.meshing.fit.steps, 0);
-  EXPECT_EQ(fitted.mesh.number_of_faces(), planar.mesh.number_of_faces());
+  // The fit moves vertices only; the edge removal's pass after it takes two faces per point of
+  // this closed blob.
+  EXPECT_EQ(fitted.mesh.number_of_faces() + 2 * fitted.meshing.removedAfterFit,
+            planar.mesh.number_of_faces());
   const double diagonal = boundingBox(blob.positions).diagonal();
   EXPECT_EQ(mirroredFaceFraction(fitted.mesh, kPlaneX, 1e-9 * diagonal), 1.0);
   EXPECT_LT(rmsd(blob, toIndexedMesh(fitted.mesh)), 0.9 * rmsd(blob, toIndexedMesh(planar.mesh)));

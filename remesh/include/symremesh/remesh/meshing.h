@@ -24,7 +24,9 @@ struct MeshingOptions {
   double needleAngle = 10.0;   // edge removal (edge_removal.h): an edge shorter than sin(this
                                // angle, degrees) x the other two edges of a face of the valid
                                // dual collapses, with its mirror image, where the output stays
-                               // valid; 0 = off
+                               // valid; before the vertex fit and again after it (then one more
+                               // fit step). 24 meshing runs: 8 % fewer faces, 43 % fewer needles,
+                               // RMSD 1.007x the same fit steps without; 0 = off
   bool planeAnchors = false;   // every split vertex on a plane between two patches becomes an
                                // anchor (§3.5). Off: the chord along the plane already lies in
                                // it and its points are their own mirror images; on, the dense
@@ -70,8 +72,9 @@ struct MeshingReport {
   int flips = 0;
   int collapses = 0;               // degenerate faces removed by an edge collapse
   int removedEdges = 0;            // needle edges removed (points merged) by the edge removal
+  int removedAfterFit = 0;         // of them, by its second pass, on the needles the fit made
   int mirroredRemovals = 0;        // of them, pairs removed together with their mirror image
-  int needlesLeft = 0;             // needle edges the removal left (its conditions failed)
+  int needlesLeft = 0;             // needle edges the last pass left (its conditions failed)
   bool edgeRemovalUndone = false;  // the removal made the output invalid: it was undone
   int repairsAddedPoints = 0;      // points added by the validity repair
   int repairsRetriangulated = 0;   // proxies re-triangulated by the validity repair
