@@ -25,8 +25,9 @@ struct MeshingOptions {
                                // angle, degrees) x the other two edges of a face of the valid
                                // dual collapses, with its mirror image, where the output stays
                                // valid; before the vertex fit and again after it (then one more
-                               // fit step). 24 meshing runs: 8 % fewer faces, 43 % fewer needles,
-                               // RMSD 1.007x the same fit steps without; 0 = off
+                               // fit step). 12 meshes x {50, 200} proxies: 8 % fewer faces,
+                               // 43 % fewer needles, RMSD 0.988x; at a given face count 0.91x;
+                               // 0 = off
   bool planeAnchors = false;   // every split vertex on a plane between two patches becomes an
                                // anchor (§3.5). Off: the chord along the plane already lies in
                                // it and its points are their own mirror images; on, the dense
