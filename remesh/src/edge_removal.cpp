@@ -173,18 +173,10 @@ class CollapsibleDual {
 
   // Drops the collapsed faces from the dual.
   void compact() {
-    std::size_t w = 0;
-    for (std::size_t g = 0; g < dual_.faces.size(); ++g) {
-      if (!alive_[g]) continue;
-      dual_.faces[w] = dual_.faces[g];
-      dual_.facePatch[w] = dual_.facePatch[g];
-      dual_.faceSource[w] = dual_.faceSource[g];
-      ++w;
-    }
-    dual_.faces.resize(w);
-    dual_.facePatch.resize(w);
-    dual_.faceSource.resize(w);
-    alive_.assign(w, 1);
+    std::vector<char> dead(alive_.size());
+    for (std::size_t g = 0; g < alive_.size(); ++g) dead[g] = !alive_[g];
+    dual_.dropFaces(dead);
+    alive_.assign(dual_.faces.size(), 1);
   }
 
  private:

@@ -398,17 +398,7 @@ int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, Dua
       collapsesThisPass += 1;
     }
     // Phase 5: drop the collapsed faces.
-    std::size_t w = 0;
-    for (std::size_t g = 0; g < dual.faces.size(); ++g) {
-      if (removed[g]) continue;
-      dual.faces[w] = dual.faces[g];
-      dual.facePatch[w] = dual.facePatch[g];
-      dual.faceSource[w] = dual.faceSource[g];
-      ++w;
-    }
-    dual.faces.resize(w);
-    dual.facePatch.resize(w);
-    dual.faceSource.resize(w);
+    dual.dropFaces(removed);
     collapses += collapsesThisPass;
     if (collapsesThisPass == 0) break;
   }

@@ -220,4 +220,18 @@ int mirrorFollowingPatches(const PatchMesh& mesh, const ChordSet& chords, const 
   return replayed;
 }
 
+void DualMesh::dropFaces(const std::vector<char>& drop) {
+  std::size_t w = 0;
+  for (std::size_t g = 0; g < faces.size(); ++g) {
+    if (drop[g]) continue;
+    faces[w] = faces[g];
+    facePatch[w] = facePatch[g];
+    faceSource[w] = faceSource[g];
+    ++w;
+  }
+  faces.resize(w);
+  facePatch.resize(w);
+  faceSource.resize(w);
+}
+
 }  // namespace symremesh

@@ -45,6 +45,9 @@ struct DualMesh {
   };
   std::vector<Fold> folds;
 
+  // Drops the faces flagged in `drop` (one flag per face), keeping the others' order.
+  void dropFaces(const std::vector<char>& drop);
+
   // The point that stands for `p` after collapses.
   int resolve(int p) const {
     while (p < static_cast<int>(mergedInto.size()) && mergedInto[p] >= 0) p = mergedInto[p];
