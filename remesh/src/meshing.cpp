@@ -208,10 +208,12 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
   report.fullFallbacks = repair.fullFallbacks;
   clock.lap("meshing: triangulate and repair");
 
-  // Phase 3b: edge removal of the needles.
-  if (report.valid && !report.fellBackToInput && options.needleAngle > 0.0) {
-    removeNeedles(mesh, chords, points, options, checkIntersections,
-                  deviationExcused ? 0.0 : options.maxDeviation, dual, report);
+  // Phase 3b: edge removal of the needles (a lost feature the repair excused stays excused).
+  const bool removeEdges = report.valid && !report.fellBackToInput && options.needleAngle > 0.0;
+  const double removalDeviation = deviationExcused ? 0.0 : options.maxDeviation;
+  if (removeEdges) {
+    removeNeedles(mesh, chords, points, options, checkIntersections, removalDeviation, dual,
+                  report);
     clock.lap("meshing: edge removal");
   }
 
@@ -241,10 +243,10 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
     };
     report.fit = fit(options.fit.iterations);
     clock.lap("meshing: vertex fit");
-    if (options.needleAngle > 0.0) {
+    if (removeEdges) {
       const int before = report.removedEdges;
-      removeNeedles(mesh, chords, points, options, checkIntersections,
-                    deviationExcused ? 0.0 : options.maxDeviation, dual, report);
+      removeNeedles(mesh, chords, points, options, checkIntersections, removalDeviation, dual,
+                    report);
       report.removedAfterFit = report.removedEdges - before;
       if (report.removedAfterFit > 0) {
         const VertexFitReport again = fit(1);
