@@ -72,6 +72,15 @@ std::vector<char> findAnchorVertices(const PatchMesh& mesh, bool planeVertices) 
   return anchor;
 }
 
+namespace {
+// Where the patches around an anchor are mirror images of their mirror patches
+// (kMirroredPatchOffset) the input is symmetric there, and a corresponding anchor may lie this x
+// the match distance away: on halves tessellated differently, two floods put the junction of the
+// same three patches a few edges apart (the teapot at 100 proxies, seed 0: 3.5e-2 of the diagonal
+// apart; paired, its symmetry error goes 1.8e-4 -> 6.6e-5).
+constexpr double kWideMatchFactor = 2.0;
+}  // namespace
+
 MeshPoints placeAnchors(const PatchMesh& mesh, const std::vector<char>& isAnchor, double matchDistance) {
   MeshPoints points;
   points.pointOfVertex.assign(mesh.numVertices(), -1);
@@ -88,18 +97,33 @@ MeshPoints placeAnchors(const PatchMesh& mesh, const std::vector<char>& isAnchor
 
   // Phase 2: per plane, the nearest anchor with the reflected configuration; mutual pairs only.
   const double limit = matchDistance * mesh.diagonal;
+  const double offsetLimit = kMirroredPatchOffset * mesh.diagonal;
+  const double wideLimit = kWideMatchFactor * limit;
   for (int k = 0; k < static_cast<int>(mesh.planes.size()); ++k) {
+    // How far each patch's plane lies from its mirror patch's reflected plane.
+    std::vector<double> offset(mesh.patches.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < mesh.patches.size(); ++i) {
+      const int m = mesh.patches[i].mirror[k];
+      if (m < 0) continue;
+      const Patch& mirror = mesh.patches[m];
+      offset[i] =
+          std::abs(mirror.normal.dot(mirror.center - mesh.reflect(k, mesh.patches[i].center)));
+    }
     std::vector<int> best(points.size(), -1);
     for (int a = 0; a < points.size(); ++a) {
       if (points.points[a].partner >= 0) continue;
       std::vector<int> reflected;
-      for (int patch : configuration[a]) reflected.push_back(mesh.patches[patch].mirror[k]);
+      double worstOffset = 0.0;
+      for (int patch : configuration[a]) {
+        reflected.push_back(mesh.patches[patch].mirror[k]);
+        worstOffset = std::max(worstOffset, offset[patch]);
+      }
       if (std::find(reflected.begin(), reflected.end(), -1) != reflected.end()) continue;
       std::sort(reflected.begin(), reflected.end());
       auto it = anchorsOfConfiguration.find(reflected);
       if (it == anchorsOfConfiguration.end()) continue;
       const Vec3 image = mesh.reflect(k, mesh.positions[points.points[a].vertex]);
-      double bestDistance = limit;
+      double bestDistance = worstOffset <= offsetLimit ? wideLimit : limit;
       for (int b : it->second) {
         if (points.points[b].partner >= 0) continue;
         const double d = (mesh.positions[points.points[b].vertex] - image).norm();

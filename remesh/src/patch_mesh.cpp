@@ -73,34 +73,100 @@ int mostShared(const std::map<int, int>& shared) {
 // Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
 // neighbouring patch it shares most edges with, smallest first, until none is left. Such specks (a
 // mirror patch of one face, an island of a dozen) cannot be triangulated as a disk of their own,
-// and add nothing to the approximation. Needs facePatch and oppositeFace.
-void absorbSmallPatches(PatchMesh& pm, double fraction) {
+// and add nothing to the approximation. A small patch whose mirror patch (`mirrorOf`, -1 for none)
+// is small too merges with it, the two into mirror patches (the pair sharing most edges with both,
+// ranked by the lower index), so a symmetric layout stays symmetric; merged one at a time, ties and
+// the order broken by index left a proxy with a patch on one side only (suzanne, 50 proxies,
+// seed 2: 15 of 96 anchors unpaired, symmetry error 4.3e-4). Needs facePatch and oppositeFace.
+constexpr int kTwinAbsorbFactor =
+    2;  // a small patch's mirror merges with it below this x the minimum
+
+void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& mirrorOf,
+                        const std::vector<int>& mirrorPlane) {
   const int nf = pm.numFaces();
   const int np = static_cast<int>(pm.patches.size());
   if (np < 2 || fraction <= 0.0) return;
   const int minimum = std::max(4, static_cast<int>(std::ceil(fraction * nf / np)));
   std::vector<std::vector<int>> facesOf(np);
   for (int f = 0; f < nf; ++f) facesOf[pm.facePatch[f]].push_back(f);
+  auto small = [&](int p) {
+    const int size = static_cast<int>(facesOf[p].size());
+    return size > 0 && size < minimum;
+  };
+  auto neighbours = [&](int p, int a, int b) {  // patch -> shared edges, without a and b
+    std::map<int, int> shared;
+    for (int f : facesOf[p])
+      for (int g : pm.oppositeFace[f])
+        if (g >= 0 && pm.facePatch[g] != a && pm.facePatch[g] != b) shared[pm.facePatch[g]] += 1;
+    return shared;
+  };
+  // Distance of the twin's plane (through its area centroid) from the patch's reflected centroid.
+  auto mirrorOffset = [&](int patch, int twin) {
+    auto centroid = [&](int p) {
+      Vec3 moment = Vec3::Zero();
+      double area = 0.0;
+      for (int f : facesOf[p]) {
+        const auto& t = pm.triangles[f];
+        const Vec3 &a = pm.positions[t[0]], &b = pm.positions[t[1]], &c = pm.positions[t[2]];
+        const double w = 0.5 * (b - a).cross(c - a).norm();
+        moment += w * (a + b + c) / 3.0;
+        area += w;
+      }
+      return area > 0.0 ? Vec3(moment / area)
+                        : Vec3(pm.positions[pm.triangles[facesOf[p].front()][0]]);  // p has faces
+    };
+    const Plane& plane = pm.planes[mirrorPlane[patch]];
+    return std::abs(
+        pm.patches[twin].normal.dot(centroid(twin) - plane.reflectPoint(centroid(patch))));
+  };
+  auto merge = [&](int from, int into) {
+    for (int f : facesOf[from]) pm.facePatch[f] = into;
+    facesOf[into].insert(facesOf[into].end(), facesOf[from].begin(), facesOf[from].end());
+    facesOf[from].clear();
+  };
   while (true) {
     int smallest = -1;
-    for (int p = 0; p < np; ++p) {
-      const int size = static_cast<int>(facesOf[p].size());
-      if (size > 0 && size < minimum && (smallest < 0 || size < static_cast<int>(facesOf[smallest].size())))
-        smallest = p;
-    }
+    for (int p = 0; p < np; ++p)
+      if (small(p) && (smallest < 0 || facesOf[p].size() < facesOf[smallest].size())) smallest = p;
     if (smallest < 0) return;
-    std::map<int, int> shared;  // neighbouring patch -> shared edges
-    for (int f : facesOf[smallest])
-      for (int g : pm.oppositeFace[f])
-        if (g >= 0 && pm.facePatch[g] != smallest) shared[pm.facePatch[g]] += 1;
+    const int twin = mirrorOf[smallest];
+    const bool twinToo =
+        twin >= 0 && twin != smallest && !facesOf[twin].empty() &&
+        (small(twin) || (static_cast<int>(facesOf[twin].size()) < kTwinAbsorbFactor * minimum &&
+                         mirrorOffset(smallest, twin) <= kMirroredPatchOffset * pm.diagonal));
+    if (twinToo) {
+      const std::map<int, int> shared = neighbours(smallest, smallest, twin);
+      const std::map<int, int> sharedTwin = neighbours(twin, smallest, twin);
+      int into = -1, best = 0, bestRank = 0;
+      for (const auto& [x, count] : shared) {
+        const int mx = mirrorOf[x];
+        auto it = mx >= 0 ? sharedTwin.find(mx) : sharedTwin.end();
+        const int total = count + (it == sharedTwin.end() ? 0 : it->second);
+        const int rank = mx >= 0 ? std::min(x, mx) : x;
+        if (into < 0 || total > best || (total == best && rank < bestRank))
+          into = x, best = total, bestRank = rank;
+      }
+      if (into < 0 && sharedTwin.empty()) {  // the pair alone is a component: it stays
+        facesOf[smallest].clear();
+        facesOf[twin].clear();
+        continue;
+      }
+      int twinInto = into >= 0 ? mirrorOf[into] : -1;
+      if (twinInto < 0 || !sharedTwin.count(twinInto))
+        twinInto = sharedTwin.empty() ? -1 : mostShared(sharedTwin);
+      // A side without other neighbours joins its twin.
+      if (into >= 0) merge(smallest, into);
+      if (twinInto >= 0) merge(twin, twinInto);
+      if (into < 0) merge(smallest, twinInto);
+      if (twinInto < 0) merge(twin, into);
+      continue;
+    }
+    std::map<int, int> shared = neighbours(smallest, smallest, smallest);
     if (shared.empty()) {  // a whole component: it keeps its patch (and is never picked again)
       facesOf[smallest].clear();
       continue;
     }
-    const int into = mostShared(shared);
-    for (int f : facesOf[smallest]) pm.facePatch[f] = into;
-    facesOf[into].insert(facesOf[into].end(), facesOf[smallest].begin(), facesOf[smallest].end());
-    facesOf[smallest].clear();
+    merge(smallest, mostShared(shared));
   }
 }
 
@@ -265,7 +331,21 @@ PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction, bo
     pm.facePatch[f] = patchOfKey.at(static_cast<long>(partition.faceProxy[f]) * nt + partition.faceTransform[f]);
   }
   if (mirrorLabels) mirrorFollowerLabels(pm, partition, patchOfKey);
-  absorbSmallPatches(pm, minPatchFraction);
+  {
+    // The mirror of (P, 0) in plane k is (P, k + 1) and back (the first plane where both exist).
+    std::vector<int> mirrorOf(pm.patches.size(), -1), mirrorPlane(pm.patches.size(), -1);
+    for (int i = 0; i < static_cast<int>(pm.patches.size()); ++i) {
+      const Patch& patch = pm.patches[i];
+      for (int t = 0; t < nt && mirrorOf[i] < 0; ++t) {
+        if ((patch.transform == 0) == (t == 0)) continue;
+        auto it = patchOfKey.find(static_cast<long>(patch.proxy) * nt + t);
+        if (it == patchOfKey.end()) continue;
+        mirrorOf[i] = it->second;
+        mirrorPlane[i] = std::max(patch.transform, t) - 1;
+      }
+    }
+    absorbSmallPatches(pm, minPatchFraction, mirrorOf, mirrorPlane);
+  }
   {  // drop the absorbed patches and renumber, keeping key order
     std::vector<int> faces(pm.patches.size(), 0), index(pm.patches.size(), -1);
     for (int patch : pm.facePatch) faces[patch] += 1;

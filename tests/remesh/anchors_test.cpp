@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -83,6 +84,46 @@ TEST(Anchors, MirroredConfigurationsCorrespondExactly) {
     EXPECT_EQ((kPlaneX.reflectPoint(p.position) - q.position).norm(), 0.0);
   }
   EXPECT_GT(paired, 0);
+}
+
+// A corresponding junction displaced along the surface (as two floods over halves tessellated
+// differently place it) pairs within twice the match distance while the patches around are
+// mirror images of their mirror patches; where one of them is not (its plane moved off its
+// mirror's), only within the match distance.
+TEST(Anchors, DisplacedJunctionsPairWhereThePatchesAreMirrorImages) {
+  const PatchMesh symmetric = buildPatchMesh(clusteredPartition(symmetricBlob(3), 12, kPlaneX));
+  const std::vector<char> isAnchor = findAnchorVertices(symmetric, false);
+  // An anchor off the plane and its mirror vertex, which is an anchor too.
+  int lead = -1;
+  for (int v = 0; v < symmetric.numVertices() && lead < 0; ++v)
+    if (isAnchor[v] && symmetric.positions[v].x() > 0.1 * symmetric.diagonal) lead = v;
+  ASSERT_GE(lead, 0);
+  const int follower = symmetric.vertexMirror[0][lead];
+  ASSERT_GE(follower, 0);
+  ASSERT_TRUE(isAnchor[follower]);
+  auto partnerOf = [&](const PatchMesh& mesh, double matchDistance) {
+    const MeshPoints points = placeAnchors(mesh, isAnchor, matchDistance);
+    const int p = points.pointOfVertex[lead];
+    return points.points[p].partner < 0 ? -1 : points.points[points.points[p].partner].vertex;
+  };
+  // 1.5 x the match distance of 0.02 away, along the surface (tangent to the follower's patches).
+  PatchMesh displaced = symmetric;
+  const Patch& around =
+      displaced
+          .patches[displaced.facePatch[displaced.vertexFaces[displaced.vertexFaceStart[follower]]]];
+  const Vec3 tangent = around.normal.cross(Vec3::UnitX()).normalized();
+  displaced.positions[follower] += 0.03 * symmetric.diagonal * tangent;
+  EXPECT_EQ(partnerOf(symmetric, 0.02), follower);
+  EXPECT_EQ(partnerOf(displaced, 0.02), follower);
+  EXPECT_EQ(partnerOf(displaced, 0.01), -1);  // 3x: too far
+  // One of the follower's patches 0.01 of the diagonal off its mirror: the input differs there.
+  PatchMesh differing = displaced;
+  Patch& moved =
+      differing
+          .patches[differing.facePatch[differing.vertexFaces[differing.vertexFaceStart[follower]]]];
+  moved.center += 0.01 * symmetric.diagonal * moved.normal;
+  EXPECT_EQ(partnerOf(differing, 0.02), -1);
+  EXPECT_EQ(partnerOf(differing, 0.04), follower);
 }
 
 TEST(Anchors, PlaneVerticesBetweenPatchesBecomeAnchors) {
@@ -165,6 +206,72 @@ TEST(PatchMesh, SpeckPatchesMergeIntoTheirNeighbour) {
   std::map<int, int> faces;
   for (int p : merged.facePatch) faces[p] += 1;
   for (const auto& [patch, count] : faces) EXPECT_GE(count, 4) << patch;
+}
+
+// Mirror specks merge as mirror images. A mirror pair of 5-face patches (the fan of a vertex but
+// one face, and its image) next to a mirrorless one-face speck that fills the first fan: merged
+// one at a time, the speck grows the first patch to the minimum size, the second merges alone and
+// the first is left without its mirror. Merged as a pair, both go and the layout stays mirrored.
+TEST(PatchMesh, MirrorSpecksMergeAsMirrorImages) {
+  const IndexedMesh blob = symmetricBlob(3);
+  Partition partition = clusteredPartition(blob, 8, kPlaneX);
+  const PatchMesh before = buildPatchMesh(partition, 0.0);
+  const int nf = before.numFaces();
+  auto centroid = [&](int f) {
+    const auto& t = before.triangles[f];
+    return Vec3((before.positions[t[0]] + before.positions[t[1]] + before.positions[t[2]]) / 3.0);
+  };
+  auto mirrorFace = [&](int f) {
+    const Vec3 image = kPlaneX.reflectPoint(centroid(f));
+    int best = 0;
+    for (int g = 1; g < nf; ++g)
+      if ((centroid(g) - image).norm() < (centroid(best) - image).norm()) best = g;
+    return best;
+  };
+  // A vertex well off the plane with six faces, in fan order.
+  double maxX = 0.0;
+  for (const Vec3& p : before.positions) maxX = std::max(maxX, p.x());
+  std::vector<int> fan;
+  for (int v = 0; v < before.numVertices() && fan.empty(); ++v) {
+    if (before.positions[v].x() < 0.5 * maxX) continue;
+    std::vector<int> around;
+    for (int i = before.vertexFaceStart[v]; i < before.vertexFaceStart[v + 1]; ++i)
+      around.push_back(before.vertexFaces[i]);
+    if (around.size() != 6) continue;
+    fan.push_back(around.front());
+    while (fan.size() < 6) {
+      int next = -1;
+      for (int g : before.oppositeFace[fan.back()])
+        if (g >= 0 && std::count(around.begin(), around.end(), g) &&
+            !std::count(fan.begin(), fan.end(), g))
+          next = g;
+      if (next < 0) break;
+      fan.push_back(next);
+    }
+    if (fan.size() != 6) fan.clear();
+  }
+  ASSERT_EQ(fan.size(), 6u);
+  const int pair = static_cast<int>(partition.proxies.size());
+  const int single = pair + 1;
+  partition.proxies.push_back(partition.proxies[partition.faceProxy[fan[0]]]);
+  partition.proxies.push_back(partition.proxies[partition.faceProxy[fan[0]]]);
+  for (int i = 0; i < 5; ++i) {
+    partition.faceProxy[fan[i]] = pair;
+    partition.faceProxy[mirrorFace(fan[i])] = pair;
+  }
+  partition.faceProxy[fan[5]] = single;
+  const int np = static_cast<int>(buildPatchMesh(partition, 0.0).patches.size());
+  const double fraction = 5.5 * np / nf;  // the minimum patch size is 6
+  const PatchMesh merged = buildPatchMesh(partition, fraction, true);
+  for (const Patch& patch : merged.patches) {
+    EXPECT_NE(patch.proxy, pair);
+    EXPECT_NE(patch.proxy, single);
+    EXPECT_GE(patch.mirror[0], 0) << "proxy " << patch.proxy << " transform " << patch.transform;
+  }
+  for (int f = 0; f < nf; ++f) {
+    if (kPlaneX.signedDistance(centroid(f)) >= 0.0) continue;
+    EXPECT_EQ(merged.facePatch[f], merged.patches[merged.facePatch[mirrorFace(f)]].mirror[0]) << f;
+  }
 }
 
 TEST(Chords, SmallerThresholdGivesMorePoints) {

@@ -372,10 +372,14 @@ TEST(RemeshSurface, EdgeRemovalTakesNeedlesAndKeepsTheMirror) {
     const PlantedRemesh fitted = remeshPlanted(input, plane);
     afterFit += fitted.result.meshing.removedAfterFit;
     EXPECT_FALSE(fitted.result.meshing.edgeRemovalUndone);
-    if (!underSanitizer()) EXPECT_LE(fitted.symmetryError, 1e-12);
+    if (!underSanitizer()) {
+      EXPECT_LE(fitted.symmetryError, 1e-12);
+    }
   }
   // The sanitizers' 5,120-face, 5-iteration cases leave the fit no needle to make on these seeds.
-  if (!underSanitizer()) EXPECT_GT(afterFit, 0);
+  if (!underSanitizer()) {
+    EXPECT_GT(afterFit, 0);
+  }
 }
 
 // A mirror-for-mirror tessellation whose seam vertices sit a hair (1e-3 of an edge) off the plane,

@@ -50,7 +50,8 @@ Vec3 projectedPosition(const PatchMesh& mesh, int vertex);
 std::vector<char> findAnchorVertices(const PatchMesh& mesh, bool planeVertices);
 
 // Makes the anchors points at their projected positions and pairs those whose patch configurations
-// are mirror images (mutually nearest within `matchDistance` x diagonal of the reflected position).
+// are mirror images (mutually nearest within `matchDistance` x diagonal of the reflected position,
+// twice that where every patch around lies within kMirroredPatchOffset of its mirror patch).
 MeshPoints placeAnchors(const PatchMesh& mesh, const std::vector<char>& isAnchor, double matchDistance);
 
 // Moves every pair of corresponding points onto exact mirror images (the lower index leads).

@@ -38,13 +38,16 @@ struct MeshingOptions {
                                // (patch_mesh.h). table meshes, 3 seeds each: symmetry error
                                // 0.81 ... 0.99x, RMSD 0.95 ... 1.01x
   double minPatchFraction = 0.1;  // patches with fewer faces than this x the mean per patch (and
-                                  // at least 4) merge into a neighbour before meshing; 0 = never
+                                  // at least 4) merge into a neighbour before meshing, a mirror
+                                  // pair of them into mirror neighbours; 0 = never
   double anchorMatchDistance = 0.03;  // max distance of a corresponding anchor (or chord point)
                                       // from the reflected one, fraction of the bounding-box
                                       // diagonal (the configurations must reflect too). At 0.01
                                       // corners of exactly symmetric halves a few edges apart went
                                       // unpaired (face.obj, 50 proxies, seed 0: 172 of 180 paired,
-                                      // symmetry error 6.3e-4; now 176, 4.1e-5)
+                                      // symmetry error 6.3e-4; now 176, 4.1e-5); twice this
+                                      // where the patches around are mirror images
+                                      // (kMirroredPatchOffset, patch_mesh.h)
   double anchorClusterLength = 4.0;   // unpaired anchors joined by chords at most this x the mean
                                       // edge length long (and at most 0.4 x the mean patch size)
                                       // form clusters; corresponding clusters merge into one point

@@ -53,14 +53,25 @@ struct PatchMesh {
 // Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex.
 constexpr double kMirrorVertexTolerance = 1e-7;
 
+// Relative tolerance (of the diagonal) under which two mirror patches are taken as mirror images,
+// the input symmetric there: the plane of one (through its area centroid) passes this close to the
+// other's reflected centroid. 50 proxies, median (largest) offset of the mirror patch pairs: the
+// mask 2.1e-5 (1.3e-4), suzanne 3.0e-6 (1.5e-5), spot 2.6e-6 (2.4e-4), homer 1.9e-4 (2.2e-3),
+// planted halves tessellated differently at 5,120 faces up to ~1e-3; the halves that differ:
+// Igea 1.9e-3 (1.4e-2), cheburashka 1.3e-3 (1.1e-2), Nefertiti at 200 1.3e-3, Max Planck at 600
+// 1.8e-3.
+constexpr double kMirroredPatchOffset = 1e-3;
+
 // Flattens a partition. With `mirrorLabels`, the supported faces on the negative side of each plane
 // first take the mirror patch of their mirror face's patch, where both proxies involved are
 // symmetric and the face's normal fits the new patch's plane about as well (squared normal
 // deviation at most 2x the current one, or 0.01), so mirror-paired patches meet their neighbours at
 // corresponding junctions; each patch then keeps its largest connected piece. Patches with fewer
 // than `minPatchFraction` x the mean faces per patch (at least 4 faces) are merged into their
-// neighbour (the one sharing most edges). Throws ProcessingError when the labels do not match the
-// mesh.
+// neighbour (the one sharing most edges); a small patch and its mirror patch (when that one is
+// small too, or below twice the minimum and a mirror image within kMirroredPatchOffset) merge
+// together into a mirror pair of neighbours. Throws ProcessingError when the labels do not match
+// the mesh.
 PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction = 0.0, bool mirrorLabels = false);
 
 }  // namespace symremesh
