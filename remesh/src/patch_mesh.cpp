@@ -73,13 +73,17 @@ int mostShared(const std::map<int, int>& shared) {
 // Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
 // neighbouring patch it shares most edges with, smallest first, until none is left. Such specks (a
 // mirror patch of one face, an island of a dozen) cannot be triangulated as a disk of their own,
-// and add nothing to the approximation. A small patch whose mirror patch (`mirrorOf`, -1 for none)
-// is small too merges with it, the two into mirror patches (the pair sharing most edges with both,
-// ranked by the lower index), so a symmetric layout stays symmetric; merged one at a time, ties and
-// the order broken by index left a proxy with a patch on one side only (suzanne, 50 proxies,
-// seed 2: 15 of 96 anchors unpaired, symmetry error 4.3e-4). Needs facePatch and oppositeFace.
+// and add nothing to the approximation. A small patch merges together with its mirror patch
+// (`mirrorOf`, plane `mirrorPlane`) when that one is small too, or below kTwinAbsorbFactor x the
+// minimum and a mirror image (kMirroredPatchOffset); such pairs go first, each into its best
+// neighbour, ties broken towards a neighbour whose mirror is the twin's best, and the twin into
+// that mirror where it is among its best. Merged one at a time, smallest first with ties broken
+// by index, a mirrorless speck grew one side of a pair past the minimum and the other side merged
+// alone (suzanne, 50 proxies, seed 2: a proxy with a patch on one side only, 15 of 96 anchors
+// unpaired, symmetry error 4.3e-4; at seeds 0 ... 7, 4 -> 6 within 1e-4). A patch without
+// neighbours of its own (a whole component) stays. Needs facePatch and oppositeFace.
 constexpr int kTwinAbsorbFactor =
-    2;  // a small patch's mirror merges with it below this x the minimum
+    2;  // a small patch's mirror image merges with it below this x the minimum
 
 void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& mirrorOf,
                         const std::vector<int>& mirrorPlane) {
@@ -124,42 +128,58 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
     facesOf[into].insert(facesOf[into].end(), facesOf[from].begin(), facesOf[from].end());
     facesOf[from].clear();
   };
+  // A mirror pair of small patches goes before the others, as one: merged first, a mirrorless
+  // speck could grow one of the pair past the minimum and leave the other to merge alone.
+  auto pairedSmall = [&](int p) {
+    const int twin = mirrorOf[p];
+    if (twin < 0 || twin == p || facesOf[twin].empty()) return false;
+    return small(twin) || (static_cast<int>(facesOf[twin].size()) < kTwinAbsorbFactor * minimum &&
+                           mirrorOffset(p, twin) <= kMirroredPatchOffset * pm.diagonal);
+  };
   while (true) {
     int smallest = -1;
-    for (int p = 0; p < np; ++p)
-      if (small(p) && (smallest < 0 || facesOf[p].size() < facesOf[smallest].size())) smallest = p;
+    bool twinToo = false;
+    for (int p = 0; p < np; ++p) {
+      if (!small(p)) continue;
+      const bool paired = pairedSmall(p);
+      if (smallest < 0 || paired > twinToo ||
+          (paired == twinToo && facesOf[p].size() < facesOf[smallest].size()))
+        smallest = p, twinToo = paired;
+    }
     if (smallest < 0) return;
     const int twin = mirrorOf[smallest];
-    const bool twinToo =
-        twin >= 0 && twin != smallest && !facesOf[twin].empty() &&
-        (small(twin) || (static_cast<int>(facesOf[twin].size()) < kTwinAbsorbFactor * minimum &&
-                         mirrorOffset(smallest, twin) <= kMirroredPatchOffset * pm.diagonal));
     if (twinToo) {
       const std::map<int, int> shared = neighbours(smallest, smallest, twin);
       const std::map<int, int> sharedTwin = neighbours(twin, smallest, twin);
-      int into = -1, best = 0, bestRank = 0;
-      for (const auto& [x, count] : shared) {
-        const int mx = mirrorOf[x];
-        auto it = mx >= 0 ? sharedTwin.find(mx) : sharedTwin.end();
-        const int total = count + (it == sharedTwin.end() ? 0 : it->second);
-        const int rank = mx >= 0 ? std::min(x, mx) : x;
-        if (into < 0 || total > best || (total == best && rank < bestRank))
-          into = x, best = total, bestRank = rank;
-      }
-      if (into < 0 && sharedTwin.empty()) {  // the pair alone is a component: it stays
-        facesOf[smallest].clear();
-        facesOf[twin].clear();
+      // Both need neighbours of their own; else each is merged (or kept) as a single patch.
+      if (!shared.empty() && !sharedTwin.empty()) {
+        // Each side's own best neighbour (most shared edges), ties broken towards a neighbour
+        // whose mirror is among the twin's best too, then by the pair's lower index.
+        auto maxShared = [](const std::map<int, int>& m) {
+          int best = 0;
+          for (const auto& [x, count] : m) best = std::max(best, count);
+          return best;
+        };
+        const int bestHere = maxShared(shared), bestThere = maxShared(sharedTwin);
+        auto mirrorIsBest = [&](int x) {
+          auto it = mirrorOf[x] >= 0 ? sharedTwin.find(mirrorOf[x]) : sharedTwin.end();
+          return it != sharedTwin.end() && it->second == bestThere;
+        };
+        int into = -1;
+        for (const auto& [x, count] : shared) {
+          if (count != bestHere) continue;
+          const int rank = mirrorOf[x] >= 0 ? std::min(x, mirrorOf[x]) : x;
+          const int intoRank =
+              into < 0 ? 0 : (mirrorOf[into] >= 0 ? std::min(into, mirrorOf[into]) : into);
+          if (into < 0 || mirrorIsBest(x) > mirrorIsBest(into) ||
+              (mirrorIsBest(x) == mirrorIsBest(into) && rank < intoRank))
+            into = x;
+        }
+        const int twinInto = mirrorIsBest(into) ? mirrorOf[into] : mostShared(sharedTwin);
+        merge(smallest, into);
+        merge(twin, twinInto);
         continue;
       }
-      int twinInto = into >= 0 ? mirrorOf[into] : -1;
-      if (twinInto < 0 || !sharedTwin.count(twinInto))
-        twinInto = sharedTwin.empty() ? -1 : mostShared(sharedTwin);
-      // A side without other neighbours joins its twin.
-      if (into >= 0) merge(smallest, into);
-      if (twinInto >= 0) merge(twin, twinInto);
-      if (into < 0) merge(smallest, twinInto);
-      if (twinInto < 0) merge(twin, into);
-      continue;
     }
     std::map<int, int> shared = neighbours(smallest, smallest, smallest);
     if (shared.empty()) {  // a whole component: it keeps its patch (and is never picked again)

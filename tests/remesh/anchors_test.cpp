@@ -274,6 +274,36 @@ TEST(PatchMesh, MirrorSpecksMergeAsMirrorImages) {
   }
 }
 
+// A small patch that is a whole component stays where it is, though its mirror patch is small
+// too and has neighbours: no patch may span two components.
+TEST(PatchMesh, AComponentPatchStaysWhenItsMirrorMerges) {
+  IndexedMesh island = icosphere(0);  // 20 faces, off the plane on the positive side
+  for (Vec3& p : island.positions) p = 0.1 * p + Vec3(3.0, 0.0, 0.0);
+  const IndexedMesh blob = symmetricBlob(3);
+  Partition partition = clusteredPartition(combined(blob, island), 8, kPlaneX);
+  const PatchMesh before = buildPatchMesh(partition, 0.0);
+  const int nf = before.numFaces();
+  const int component = static_cast<int>(partition.proxies.size());
+  partition.proxies.push_back(partition.proxies.front());
+  int islandFaces = 0, mirrorFaces = 0;
+  for (int f = 0; f < nf; ++f) {
+    const Vec3 c = before.positions[before.triangles[f][0]];
+    if (before.vertexComponent[before.triangles[f][0]] ==
+        before.vertexComponent[before.triangles.back()[0]]) {
+      partition.faceProxy[f] = component, partition.faceTransform[f] = 0, ++islandFaces;
+    } else if (c.x() < -0.5 && mirrorFaces < 25) {
+      partition.faceProxy[f] = component, partition.faceTransform[f] = 1, ++mirrorFaces;
+    }
+  }
+  ASSERT_EQ(islandFaces, 20);
+  const int np = static_cast<int>(buildPatchMesh(partition, 0.0).patches.size());
+  const PatchMesh merged = buildPatchMesh(partition, 30.5 * np / nf);  // the minimum is 31
+  std::map<int, std::set<int>> components;
+  for (int f = 0; f < nf; ++f)
+    components[merged.facePatch[f]].insert(merged.vertexComponent[merged.triangles[f][0]]);
+  for (const auto& [patch, in] : components) EXPECT_EQ(in.size(), 1u) << "patch " << patch;
+}
+
 TEST(Chords, SmallerThresholdGivesMorePoints) {
   const Partition partition = clusteredPartition(symmetricBlob(3), 8, std::nullopt);
   auto count = [&](double chordError) {
