@@ -71,17 +71,20 @@ int mostShared(const std::map<int, int>& shared) {
 }
 
 // Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
-// neighbouring patch it shares most edges with, smallest first, until none is left. Such specks (a
+// neighbouring patch it shares most edges with (among equals the one whose plane its faces fit
+// best, then the lowest index), smallest first, until none is left. Such specks (a
 // mirror patch of one face, an island of a dozen) cannot be triangulated as a disk of their own,
 // and add nothing to the approximation. A small patch merges together with its mirror patch
 // (`mirrorOf`, plane `mirrorPlane`) when that one is small too, or below kTwinAbsorbFactor x the
 // minimum and a mirror image (kMirroredPatchOffset); such pairs go first, each into its best
 // neighbour, ties broken towards a neighbour whose mirror is the twin's best, and the twin into
-// that mirror where it is among its best. Merged one at a time, smallest first with ties broken
-// by index, a mirrorless speck grew one side of a pair past the minimum and the other side merged
-// alone (suzanne, 50 proxies, seed 2: a proxy with a patch on one side only, 15 of 96 anchors
-// unpaired, symmetry error 4.3e-4; at seeds 0 ... 7, 4 -> 6 within 1e-4). A patch without
-// neighbours of its own (a whole component) stays. Needs facePatch and oppositeFace.
+// that mirror where it is among its best. The fit among equals (before: the lowest index) gave
+// the validity sweep's 66 outputs 0.99x the RMSD and 0.92x the symmetry error. Merged one at a
+// time, smallest first with ties broken by index, a mirrorless speck grew one side of a pair past
+// the minimum and the other side merged alone (suzanne, 50 proxies, seed 2: a proxy with a patch on
+// one side only, 15 of 96 anchors unpaired, symmetry error 4.3e-4; at seeds 0 ... 7, 4 -> 6 within
+// 1e-4). A patch without neighbours of its own (a whole component) stays. Needs facePatch and
+// oppositeFace.
 constexpr int kTwinAbsorbFactor =
     2;  // a small patch's mirror image merges with it below this x the minimum
 
@@ -123,6 +126,27 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
     return std::abs(
         pm.patches[twin].normal.dot(centroid(twin) - plane.reflectPoint(centroid(patch))));
   };
+  // How well patch p's faces fit neighbour x's plane: their area normal against x's normal.
+  auto fit = [&](int p, int x) {
+    Vec3 normal = Vec3::Zero();
+    for (int f : facesOf[p]) {
+      const auto& t = pm.triangles[f];
+      normal +=
+          (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]);
+    }
+    return normal.norm() > 0.0 ? normal.normalized().dot(pm.patches[x].normal) : 0.0;
+  };
+  // The neighbour sharing most edges, ties broken by the fit, then by index.
+  auto bestNeighbour = [&](int p, const std::map<int, int>& shared) {
+    int best = -1, count = 0;
+    double bestFit = 0.0;
+    for (const auto& [x, n] : shared) {
+      if (best >= 0 && n < count) continue;
+      const double f = fit(p, x);
+      if (best < 0 || n > count || f > bestFit) best = x, count = n, bestFit = f;
+    }
+    return best;
+  };
   auto merge = [&](int from, int into) {
     for (int f : facesOf[from]) pm.facePatch[f] = into;
     facesOf[into].insert(facesOf[into].end(), facesOf[from].begin(), facesOf[from].end());
@@ -154,7 +178,8 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
       // Both need neighbours of their own; else each is merged (or kept) as a single patch.
       if (!shared.empty() && !sharedTwin.empty()) {
         // Each side's own best neighbour (most shared edges), ties broken towards a neighbour
-        // whose mirror is among the twin's best too, then by the pair's lower index.
+        // whose mirror is among the twin's best too, then by the fit, then by the pair's lower
+        // index; the twin goes into that mirror where it is among its best.
         auto maxShared = [](const std::map<int, int>& m) {
           int best = 0;
           for (const auto& [x, count] : m) best = std::max(best, count);
@@ -165,17 +190,18 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
           auto it = mirrorOf[x] >= 0 ? sharedTwin.find(mirrorOf[x]) : sharedTwin.end();
           return it != sharedTwin.end() && it->second == bestThere;
         };
+        auto rank = [&](int x) { return mirrorOf[x] >= 0 ? std::min(x, mirrorOf[x]) : x; };
         int into = -1;
+        double intoFit = 0.0;
         for (const auto& [x, count] : shared) {
           if (count != bestHere) continue;
-          const int rank = mirrorOf[x] >= 0 ? std::min(x, mirrorOf[x]) : x;
-          const int intoRank =
-              into < 0 ? 0 : (mirrorOf[into] >= 0 ? std::min(into, mirrorOf[into]) : into);
+          const double f = fit(smallest, x);
           if (into < 0 || mirrorIsBest(x) > mirrorIsBest(into) ||
-              (mirrorIsBest(x) == mirrorIsBest(into) && rank < intoRank))
-            into = x;
+              (mirrorIsBest(x) == mirrorIsBest(into) &&
+               (f > intoFit || (f == intoFit && rank(x) < rank(into)))))
+            into = x, intoFit = f;
         }
-        const int twinInto = mirrorIsBest(into) ? mirrorOf[into] : mostShared(sharedTwin);
+        const int twinInto = mirrorIsBest(into) ? mirrorOf[into] : bestNeighbour(twin, sharedTwin);
         merge(smallest, into);
         merge(twin, twinInto);
         continue;
@@ -186,7 +212,7 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
       facesOf[smallest].clear();
       continue;
     }
-    merge(smallest, mostShared(shared));
+    merge(smallest, bestNeighbour(smallest, shared));
   }
 }
 
