@@ -85,8 +85,12 @@ int mostShared(const std::map<int, int>& shared) {
 // one side only, 15 of 96 anchors unpaired, symmetry error 4.3e-4; at seeds 0 ... 7, 4 -> 6 within
 // 1e-4). A patch without neighbours of its own (a whole component) stays. Needs facePatch and
 // oppositeFace.
-constexpr int kTwinAbsorbFactor =
-    2;  // a small patch's mirror image merges with it below this x the minimum
+// A small patch's mirror patch merges with it below this x the minimum size ...
+constexpr int kTwinAbsorbFactor = 2;
+// ... where the two are mirror images to within this x kMirroredPatchOffset: the centroids of
+// small patches of different shapes differ more (planted halves at 5,120 faces, seeds 1 ... 30:
+// 28 -> 29 within 1e-4 against 1x; validity sweep RMSD 1.001x, Max Planck at 600 proxies 1.006x).
+constexpr double kTwinOffsetFactor = 2.0;
 
 void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& mirrorOf,
                         const std::vector<int>& mirrorPlane) {
@@ -157,8 +161,9 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
   auto pairedSmall = [&](int p) {
     const int twin = mirrorOf[p];
     if (twin < 0 || twin == p || facesOf[twin].empty()) return false;
-    return small(twin) || (static_cast<int>(facesOf[twin].size()) < kTwinAbsorbFactor * minimum &&
-                           mirrorOffset(p, twin) <= kMirroredPatchOffset * pm.diagonal);
+    return small(twin) ||
+           (static_cast<int>(facesOf[twin].size()) < kTwinAbsorbFactor * minimum &&
+            mirrorOffset(p, twin) <= kTwinOffsetFactor * kMirroredPatchOffset * pm.diagonal);
   };
   while (true) {
     int smallest = -1;
