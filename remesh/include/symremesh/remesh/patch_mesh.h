@@ -69,9 +69,9 @@ constexpr double kMirroredPatchOffset = 1e-3;
 // corresponding junctions; each patch then keeps its largest connected piece. Patches with fewer
 // than `minPatchFraction` x the mean faces per patch (at least 4 faces) are merged into their
 // neighbour (the one sharing most edges); a small patch and its mirror patch (small too, or below
-// twice the minimum and a mirror image within kMirroredPatchOffset) merge together, first, into
-// mirror neighbours where those are each side's best. Throws ProcessingError when the labels do not
-// match the mesh.
+// twice the minimum and a mirror image within 2 x kMirroredPatchOffset) merge together, first,
+// into mirror neighbours where those are each side's best. Throws ProcessingError when the labels
+// do not match the mesh.
 PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction = 0.0, bool mirrorLabels = false);
 
 }  // namespace symremesh
