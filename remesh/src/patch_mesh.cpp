@@ -70,21 +70,6 @@ int mostShared(const std::map<int, int>& shared) {
   return best->first;
 }
 
-// Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
-// neighbouring patch it shares most edges with (among equals the one whose plane its faces fit
-// best, then the lowest index), smallest first, until none is left. Such specks (a
-// mirror patch of one face, an island of a dozen) cannot be triangulated as a disk of their own,
-// and add nothing to the approximation. A small patch merges together with its mirror patch
-// (`mirrorOf`, plane `mirrorPlane`) when that one is small too, or below kTwinAbsorbFactor x the
-// minimum and a mirror image (kMirroredPatchOffset); such pairs go first, each into its best
-// neighbour, ties broken towards a neighbour whose mirror is the twin's best, and the twin into
-// that mirror where it is among its best. The fit among equals (before: the lowest index) gave
-// the validity sweep's 66 outputs 0.99x the RMSD and 0.92x the symmetry error. Merged one at a
-// time, smallest first with ties broken by index, a mirrorless speck grew one side of a pair past
-// the minimum and the other side merged alone (suzanne, 50 proxies, seed 2: a proxy with a patch on
-// one side only, 15 of 96 anchors unpaired, symmetry error 4.3e-4; at seeds 0 ... 7, 4 -> 6 within
-// 1e-4). A patch without neighbours of its own (a whole component) stays. Needs facePatch and
-// oppositeFace.
 // A small patch's mirror patch merges with it below this x the minimum size ...
 constexpr int kTwinAbsorbFactor = 2;
 // ... where the two are mirror images to within this x kMirroredPatchOffset: the centroids of
@@ -92,6 +77,20 @@ constexpr int kTwinAbsorbFactor = 2;
 // 28 -> 29 within 1e-4 against 1x; validity sweep RMSD 1.001x, Max Planck at 600 proxies 1.006x).
 constexpr double kTwinOffsetFactor = 2.0;
 
+// Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
+// neighbouring patch it shares most edges with (among equals the one whose plane its faces fit
+// best, then the lowest index), smallest first, until none is left. Such specks (a mirror patch of
+// one face, an island of a dozen) cannot be triangulated as a disk of their own, and add nothing
+// to the approximation. A small patch merges together with its mirror patch (`mirrorOf`, in plane
+// `mirrorPlane`) when that one is small too, or below kTwinAbsorbFactor x the minimum and a mirror
+// image (kTwinOffsetFactor); such pairs go first, each into its best neighbour, ties broken
+// towards a neighbour whose mirror is the twin's best, and the twin into that mirror where it is
+// among its best. A patch without neighbours of its own (a whole component) stays. Merged one at
+// a time, smallest first with ties broken by index, a mirrorless speck grew one side of a pair
+// past the minimum and the other side merged alone (suzanne, 50 proxies, seed 2: a proxy with a
+// patch on one side only, 15 of 96 anchors unpaired, symmetry error 4.3e-4; at seeds 0 ... 7,
+// 4 -> 7 within 1e-4); the fit among equals instead of the index gave the validity sweep's 66
+// outputs 0.99x the RMSD and 0.92x the symmetry error. Needs facePatch and oppositeFace.
 void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& mirrorOf,
                         const std::vector<int>& mirrorPlane) {
   const int nf = pm.numFaces();
