@@ -107,7 +107,7 @@ MeshPoints placeAnchors(const PatchMesh& mesh, const std::vector<char>& isAnchor
       if (m < 0) continue;
       const Patch& mirror = mesh.patches[m];
       offset[i] =
-          std::abs(mirror.normal.dot(mirror.center - mesh.reflect(k, mesh.patches[i].center)));
+          mirrorOffset(mesh.planes[k], mesh.patches[i].center, mirror.center, mirror.normal);
     }
     std::vector<int> best(points.size(), -1);
     for (int a = 0; a < points.size(); ++a) {

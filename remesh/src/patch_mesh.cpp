@@ -14,6 +14,20 @@
 namespace symremesh {
 namespace {
 
+// Area and area-weighted sum of face centroids of a face set, for its area centroid.
+struct AreaMoment {
+  double area = 0.0;
+  Vec3 moment = Vec3::Zero();
+
+  void add(const PatchMesh& pm, int face) {
+    const auto& t = pm.triangles[face];
+    const Vec3 &a = pm.positions[t[0]], &b = pm.positions[t[1]], &c = pm.positions[t[2]];
+    const double w = 0.5 * (b - a).cross(c - a).norm();
+    moment += w * (a + b + c) / 3.0;
+    area += w;
+  }
+};
+
 int findRoot(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
@@ -110,24 +124,17 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
         if (g >= 0 && pm.facePatch[g] != a && pm.facePatch[g] != b) shared[pm.facePatch[g]] += 1;
     return shared;
   };
-  // Distance of the twin's plane (through its area centroid) from the patch's reflected centroid.
-  auto mirrorOffset = [&](int patch, int twin) {
+  // How far the twin is from being the patch's mirror image (mirrorOffset, area centroids).
+  auto offsetFromTwin = [&](int patch, int twin) {
     auto centroid = [&](int p) {
-      Vec3 moment = Vec3::Zero();
-      double area = 0.0;
-      for (int f : facesOf[p]) {
-        const auto& t = pm.triangles[f];
-        const Vec3 &a = pm.positions[t[0]], &b = pm.positions[t[1]], &c = pm.positions[t[2]];
-        const double w = 0.5 * (b - a).cross(c - a).norm();
-        moment += w * (a + b + c) / 3.0;
-        area += w;
-      }
-      return area > 0.0 ? Vec3(moment / area)
-                        : Vec3(pm.positions[pm.triangles[facesOf[p].front()][0]]);  // p has faces
+      AreaMoment sum;
+      for (int f : facesOf[p]) sum.add(pm, f);
+      return sum.area > 0.0
+                 ? Vec3(sum.moment / sum.area)
+                 : Vec3(pm.positions[pm.triangles[facesOf[p].front()][0]]);  // p has faces
     };
-    const Plane& plane = pm.planes[mirrorPlane[patch]];
-    return std::abs(
-        pm.patches[twin].normal.dot(centroid(twin) - plane.reflectPoint(centroid(patch))));
+    return mirrorOffset(pm.planes[mirrorPlane[patch]], centroid(patch), centroid(twin),
+                        pm.patches[twin].normal);
   };
   // How well patch p's faces fit neighbour x's plane: their area normal against x's normal.
   auto fit = [&](int p, int x) {
@@ -162,7 +169,7 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
     if (twin < 0 || twin == p || facesOf[twin].empty()) return false;
     return small(twin) ||
            (static_cast<int>(facesOf[twin].size()) < kTwinAbsorbFactor * minimum &&
-            mirrorOffset(p, twin) <= kTwinOffsetFactor * kMirroredPatchOffset * pm.diagonal);
+            offsetFromTwin(p, twin) <= kTwinOffsetFactor * kMirroredPatchOffset * pm.diagonal);
   };
   while (true) {
     int smallest = -1;
@@ -416,19 +423,10 @@ PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction, bo
   // different offsets, and a shared offset would pull every anchor of both off the surface by half
   // the difference. (A one-patch proxy's fitted center is already its centroid.)
   {
-    std::vector<double> area(pm.patches.size(), 0.0);
-    std::vector<Vec3> moment(pm.patches.size(), Vec3::Zero());
-    for (int f = 0; f < nf; ++f) {
-      const auto& t = pm.triangles[f];
-      const Vec3& a = pm.positions[t[0]];
-      const Vec3& b = pm.positions[t[1]];
-      const Vec3& c = pm.positions[t[2]];
-      const double w = 0.5 * (b - a).cross(c - a).norm();
-      area[pm.facePatch[f]] += w;
-      moment[pm.facePatch[f]] += w * (a + b + c) / 3.0;
-    }
+    std::vector<AreaMoment> sum(pm.patches.size());
+    for (int f = 0; f < nf; ++f) sum[pm.facePatch[f]].add(pm, f);
     for (std::size_t i = 0; i < pm.patches.size(); ++i) {
-      if (area[i] > 0.0) pm.patches[i].center = moment[i] / area[i];
+      if (sum[i].area > 0.0) pm.patches[i].center = sum[i].moment / sum[i].area;
     }
   }
   // The mirror of (P, 0) in plane k is (P, k + 1) and back; other transforms have none.

@@ -8,6 +8,7 @@
 #include "symremesh/remesh/partition.h"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace symremesh {
@@ -61,6 +62,13 @@ constexpr double kMirrorVertexTolerance = 1e-7;
 // Igea 1.9e-3 (1.4e-2), cheburashka 1.3e-3 (1.1e-2), Nefertiti at 200 1.3e-3, Max Planck at 600
 // 1.8e-3.
 constexpr double kMirroredPatchOffset = 1e-3;
+
+// How far two mirror patches are from being mirror images in `plane`: the distance of the twin's
+// plane (through `twinCenter`, normal `twinNormal`) from the reflection of the patch's `center`.
+inline double mirrorOffset(const Plane& plane, const Vec3& center, const Vec3& twinCenter,
+                           const Vec3& twinNormal) {
+  return std::abs(twinNormal.dot(twinCenter - plane.reflectPoint(center)));
+}
 
 // Flattens a partition. With `mirrorLabels`, the supported faces on the negative side of each plane
 // first take the mirror patch of their mirror face's patch, where both proxies involved are
