@@ -28,6 +28,18 @@ struct AreaMoment {
   }
 };
 
+Vec3 faceCentroid(const PatchMesh& pm, int f) {
+  const auto& t = pm.triangles[f];
+  return (pm.positions[t[0]] + pm.positions[t[1]] + pm.positions[t[2]]) / 3.0;
+}
+
+Vec3 faceNormal(const PatchMesh& pm, int f) {
+  const auto& t = pm.triangles[f];
+  return (pm.positions[t[1]] - pm.positions[t[0]])
+      .cross(pm.positions[t[2]] - pm.positions[t[0]])
+      .normalized();
+}
+
 int findRoot(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
@@ -271,6 +283,18 @@ void keepLargestPieces(PatchMesh& pm) {
 
 constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviation <= 2 x the current
 constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
+// ... or, where the input is symmetric at the face (its mirror face reflects onto its plane within
+// this of the diagonal, and onto its normal within kMirrorLabelMinDeviation), <= 0.5 (41 degrees).
+// Two floods over the halves of an exactly mirrored mesh still part ways where two proxies fit
+// about equally, and the fit guard kept the follower side's own labels there (face.obj, 50
+// proxies, seed 6: one proxy with 621 and 2 faces on the two sides, symmetry error 4.4e-4; 8 of
+// 8 seeds exact at 50 and 100 proxies with this, 7 and 6 without). Such faces are 97 ... 100 % of
+// the exact mirrors (face.obj, spot, the teapot, suzanne) and 2.7 ... 3.7 % of scans whose halves
+// differ (Igea, Nefertiti, Max Planck; homer 11 %, the cow 80 %). Without
+// the 0.5 bound, faces whose mirror face fits its own proxy badly moved too: a ShapeNet soup at
+// 100 proxies went from RMSD 1.97e-3 to 3.50e-3 (bounds up to 1.0: 1.96e-3).
+constexpr double kMirroredFaceOffset = 1e-4;
+constexpr double kMirrorLabelMaxDeviation = 0.5;
 
 // Relabels the supported faces on the negative side of each plane as the mirror image of the
 // positive side: a face takes the mirror patch of the patch its mirror face is in, where both that
@@ -294,8 +318,7 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
   for (int f = 0; f < nf; ++f) {
     const int k = partition.faceSymmetry[f];
     if (k < 0) continue;
-    const auto& t = pm.triangles[f];
-    const Vec3 c = (pm.positions[t[0]] + pm.positions[t[1]] + pm.positions[t[2]]) / 3.0;
+    const Vec3 c = faceCentroid(pm, f);
     if (partition.planes[k].signedDistance(c) >= 0.0) continue;
     const int g = partition.mirrorFace[k][f];
     if (g < 0 || partition.faceSymmetry[g] != k) continue;
@@ -305,13 +328,21 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
     const int lead = partition.faceProxy[g];
     if (!paired(lead, k) || !paired(partition.faceProxy[f], k)) continue;
     const int into = patchOf(lead, mirrored);
-    // Not where the halves differ: the face must fit the new patch's plane about as well.
-    const Vec3 n = (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]).normalized();
+    // Not where the halves differ: the face must fit the new patch's plane about as well, unless
+    // its mirror face is its mirror image there (the input symmetric at the face).
+    const Vec3 n = faceNormal(pm, f);
+    const Vec3 image = partition.planes[k].reflectVector(faceNormal(pm, g));
+    const bool symmetricHere =
+        std::abs(image.dot(c - partition.planes[k].reflectPoint(faceCentroid(pm, g)))) <=
+            kMirroredFaceOffset * pm.diagonal &&
+        (image - n).squaredNorm() <= kMirrorLabelMinDeviation;
     const Proxy& now = partition.proxies[partition.faceProxy[f]];
     const Proxy& then = partition.proxies[lead];
     const double fitNow = (n - partition.transformVector(partition.faceTransform[f], now.normal)).squaredNorm();
     const double fitThen = (n - partition.transformVector(mirrored, then.normal)).squaredNorm();
-    if (fitThen > std::max(kMirrorLabelFit * fitNow, kMirrorLabelMinDeviation)) continue;
+    const bool fits = fitThen <= std::max(kMirrorLabelFit * fitNow, kMirrorLabelMinDeviation) ||
+                      (symmetricHere && fitThen <= kMirrorLabelMaxDeviation);
+    if (!fits) continue;
     relabelled[f] = into;
   }
   pm.facePatch = std::move(relabelled);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -272,6 +273,99 @@ TEST(PatchMesh, MirrorSpecksMergeAsMirrorImages) {
     if (kPlaneX.signedDistance(centroid(f)) >= 0.0) continue;
     EXPECT_EQ(merged.facePatch[f], merged.patches[merged.facePatch[mirrorFace(f)]].mirror[0]) << f;
   }
+}
+
+// Where the input is a mirror image at a face, the follower (negative) side takes the lead side's
+// labels even where the face fits its own patch's plane better; where the halves differ, the fit
+// guard keeps them. On the lead side, two rings of a proxy's faces next to a neighbouring proxy go
+// to that neighbour (as two floods over exactly mirrored halves can part ways); the mirror faces
+// keep their own proxy.
+TEST(PatchMesh, MirrorLabelsFollowTheLeadWhereTheFacesAreMirrorImages) {
+  auto build = [](const IndexedMesh& mesh, std::vector<int>* moved) {
+    Partition partition = clusteredPartition(mesh, 24, kPlaneX);
+    const PatchMesh flat = buildPatchMesh(partition, 0.0);
+    const int nf = flat.numFaces();
+    std::vector<Vec3> centroid(nf), normal(nf);
+    for (int f = 0; f < nf; ++f) {
+      const auto& t = flat.triangles[f];
+      const Vec3 &a = flat.positions[t[0]], &b = flat.positions[t[1]], &c = flat.positions[t[2]];
+      centroid[f] = (a + b + c) / 3.0;
+      normal[f] = (b - a).cross(c - a).normalized();
+    }
+    std::vector<int> mirror(nf, 0);
+    for (int f = 0; f < nf; ++f) {
+      const Vec3 image = kPlaneX.reflectPoint(centroid[f]);
+      for (int g = 1; g < nf; ++g)
+        if ((centroid[g] - image).norm() < (centroid[mirror[f]] - image).norm()) mirror[f] = g;
+    }
+    partition.mirrorFace = {mirror};
+    // The lead-side proxy pair (a, b) sharing most edges whose planes differ by 15 ... 35 degrees.
+    std::map<std::pair<int, int>, int> shared;
+    for (int f = 0; f < nf; ++f)
+      for (int g : flat.oppositeFace[f])
+        if (g >= 0 && partition.faceTransform[f] == 0 && partition.faceTransform[g] == 0 &&
+            partition.faceProxy[f] != partition.faceProxy[g])
+          shared[{partition.faceProxy[f], partition.faceProxy[g]}] += 1;
+    std::pair<int, int> pair{-1, -1};
+    for (const auto& [ab, count] : shared) {
+      const double cosine =
+          partition.proxies[ab.first].normal.dot(partition.proxies[ab.second].normal);
+      if (cosine < std::cos(35.0 * M_PI / 180.0) || cosine > std::cos(15.0 * M_PI / 180.0))
+        continue;
+      if (pair.first < 0 || count > shared[pair]) pair = ab;
+    }
+    const auto [a, b] = pair;
+    EXPECT_GE(a, 0);
+    for (int ring = 0; ring < 2 && a >= 0; ++ring) {
+      std::vector<int> next;
+      for (int f = 0; f < nf; ++f) {
+        if (partition.faceProxy[f] != b || partition.faceTransform[f] != 0) continue;
+        for (int g : flat.oppositeFace[f])
+          if (g >= 0 && partition.faceProxy[g] == a && partition.faceTransform[g] == 0)
+            next.push_back(f);
+      }
+      for (int f : next) partition.faceProxy[f] = a, moved->push_back(f);
+    }
+    std::sort(moved->begin(), moved->end());
+    moved->erase(std::unique(moved->begin(), moved->end()), moved->end());
+    return std::pair{partition, mirror};
+  };
+  // Exact mirror halves: every face whose mirror face moved follows it into the proxy's mirror
+  // patch.
+  std::vector<int> moved;
+  const auto [partition, mirror] = build(symmetricBlob(3), &moved);
+  ASSERT_GE(moved.size(), 10u);
+  const PatchMesh mesh = buildPatchMesh(partition, 0.0, true);
+  std::vector<int> follower(mesh.numFaces(), -1);  // the follower face of each lead face
+  for (int f = 0; f < mesh.numFaces(); ++f)
+    if (partition.faceTransform[f] == 1) follower[mirror[f]] = f;
+  int followed = 0;
+  for (int g : moved) {
+    const int f = follower[g];
+    if (f < 0) continue;
+    EXPECT_EQ(mesh.facePatch[f], mesh.patches[mesh.facePatch[g]].mirror[0]) << "face " << f;
+    followed += mesh.facePatch[f] == mesh.patches[mesh.facePatch[g]].mirror[0];
+  }
+  EXPECT_GE(followed, 10);
+
+  // The negative half 0.3 % larger (a mirror image within 1e-3 of the diagonal, not 1e-4): the fit
+  // guard keeps some of those faces in their own proxy.
+  IndexedMesh unequal = symmetricBlob(3);
+  for (Vec3& p : unequal.positions)
+    if (p.x() < 0.0) p *= 1.003;
+  std::vector<int> movedUnequal;
+  const auto [partitionUnequal, mirrorUnequal] = build(unequal, &movedUnequal);
+  const PatchMesh meshUnequal = buildPatchMesh(partitionUnequal, 0.0, true);
+  std::fill(follower.begin(), follower.end(), -1);
+  for (int f = 0; f < meshUnequal.numFaces(); ++f)
+    if (partitionUnequal.faceTransform[f] == 1) follower[mirrorUnequal[f]] = f;
+  int kept = 0;
+  for (int g : movedUnequal) {
+    const int f = follower[g];
+    if (f >= 0)
+      kept += meshUnequal.facePatch[f] != meshUnequal.patches[meshUnequal.facePatch[g]].mirror[0];
+  }
+  EXPECT_GE(kept, 1);
 }
 
 // A small patch that is a whole component stays where it is, though its mirror patch is small

@@ -299,11 +299,13 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
 // Halves tessellated differently: where four or five patches meet at one vertex on one side, the
 // other side has two junctions a few edges apart, and neither pairs. Merging corresponding
 // clusters (MeshingOptions::anchorClusterLength) pairs every anchor and makes the output an exact
-// mirror image; without it these seeds keep 2.5e-4 ... 3.5e-4 of the diagonal.
+// mirror image; without it these seeds keep 1.1e-4 ... 1.9e-4 of the diagonal (seeds 1 ... 60:
+// the four above 1e-4 without the clusters; seeds 2, 8 and 23, above it before the follower side
+// took the lead side's labels wherever the faces are mirror images, are now within it).
 TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
   if (underSanitizer())
     GTEST_SKIP() << "the 20,480-face planted cases are slow under the sanitizers";
-  for (std::uint64_t seed : {2u, 4u, 8u, 23u}) {
+  for (std::uint64_t seed : {4u, 29u, 31u, 53u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     const MirrorSymmetricShape shape(seed);
     const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
