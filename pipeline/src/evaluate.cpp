@@ -194,6 +194,35 @@ std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane
   return out;
 }
 
+std::optional<PairedSymmetryError> pairedSymmetryError(const IndexedMesh& mesh, const Plane& plane,
+                                                       const std::vector<char>& selected,
+                                                       int samples, std::uint64_t seed,
+                                                       double diagonal) {
+  if (selected.size() != mesh.numFaces())
+    throw UsageError("pairedSymmetryError: one flag per face is needed");
+  if (diagonal <= 0.0) diagonal = boundingBox(mesh.positions).diagonal();
+  IndexedMesh part;  // the selected faces, on all the vertices
+  part.positions = mesh.positions;
+  for (std::size_t f = 0; f < mesh.numFaces(); ++f)
+    if (selected[f]) part.triangles.push_back(mesh.triangles[f]);
+  double area = 0.0;
+  for (std::size_t f = 0; f < part.numFaces(); ++f) area += triangleArea(part, f);
+  if (!(area > 0.0) || !(diagonal > 0.0)) return std::nullopt;
+  std::vector<char> used(mesh.numVertices(), 0);
+  for (const auto& t : part.triangles)
+    for (int v : t) used[v] = 1;
+  std::vector<Vec3> points = sampleSurface(part, samples, seed);
+  const std::size_t sampled = points.size();
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v)
+    if (used[v]) points.push_back(mesh.positions[v]);
+  for (Vec3& p : points) p = plane.reflectPoint(p);
+  const std::vector<double> d = DistanceField(mesh).distances(points);
+  PairedSymmetryError e;
+  e.rms = rms(std::vector<double>(d.begin(), d.begin() + sampled)) / diagonal;
+  e.max = maxOf(std::vector<double>(d.begin() + sampled, d.end())) / diagonal;
+  return e;
+}
+
 EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
                         const std::vector<Plane>& planes, const EvaluateOptions& options) {
   options.validate();

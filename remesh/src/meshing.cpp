@@ -264,8 +264,16 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
   // Phase 5: the output mesh.
   if (report.fellBackToInput) {
     result.mesh = partition.split.mesh;
+    result.facePairedPlanes.assign(result.mesh.number_of_faces(), 0);
   } else {
     result.mesh = outputMesh(points, dual);
+    result.facePairedPlanes.reserve(dual.faces.size());
+    for (int patch : dual.facePatch) {
+      std::uint32_t bits = 0;
+      for (std::size_t k = 0; k < mesh.planes.size() && k < 32; ++k)
+        if (mesh.patches[patch].mirror[k] >= 0) bits |= std::uint32_t{1} << k;
+      result.facePairedPlanes.push_back(bits);
+    }
   }
   reportProgress(progress, "meshing", 1.0);
   return result;

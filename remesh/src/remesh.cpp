@@ -11,6 +11,7 @@ RemeshResult remeshSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPl
   MeshingResult meshing = extractMesh(result.partition.partition, options.meshing, progress);
   result.mesh = std::move(meshing.mesh);
   result.meshing = std::move(meshing.report);
+  result.facePairedPlanes = std::move(meshing.facePairedPlanes);
   result.timings = result.partition.timings;
   result.timings.insert(result.timings.end(), result.meshing.timings.begin(), result.meshing.timings.end());
   return result;

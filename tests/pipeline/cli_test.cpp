@@ -134,6 +134,15 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   for (const char* key : {"repair", "planes", "remesh", "meshing", "evaluate", "timings", "output"})
     EXPECT_TRUE(report.contains(key)) << key;
   EXPECT_EQ(report["remesh"]["proxies"].get<int>(), 20);
+  // The symmetry error within the proxies that pair, one entry per plane; most of the mask pairs
+  // across its left-right plane.
+  const std::size_t numPlanes = report["planes"].size();
+  ASSERT_GE(numPlanes, 1u);
+  for (const char* key :
+       {"symmetry_error_paired", "symmetry_error_paired_max", "paired_face_fraction"})
+    EXPECT_EQ(report["evaluate"][key].size(), numPlanes) << key;
+  EXPECT_GT(report["evaluate"]["paired_face_fraction"][0].get<double>(), 0.5);
+  EXPECT_LE(report["evaluate"]["paired_face_fraction"][0].get<double>(), 1.0);
   const auto planes = nlohmann::json::parse(slurp(path("planes.json")));
   ASSERT_GE(planes["planes"].size(), 1u);
   // The mask's left-right plane is x = 0.

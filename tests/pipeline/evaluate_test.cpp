@@ -2,6 +2,7 @@
 // mirror-symmetric mesh has zero symmetry error; validity flags.
 #include "shapes.h"
 
+#include "symremesh/core/errors.h"
 #include "symremesh/pipeline/evaluate.h"
 
 #include <gtest/gtest.h>
@@ -42,6 +43,40 @@ TEST(Evaluate, AsymmetryIsMeasured) {
   o.samples = 4000;
   const double e = symmetryError(m, Plane(Vec3(1, 0.3, 0), 0.0), o.samples, 1);
   EXPECT_GT(e, 1e-3);
+}
+
+// Within the selected faces: 0 on an exact mirror image; a moved vertex of a selected face shows
+// in the maximum at its full distance and in the RMS; a moved vertex elsewhere in neither (beyond
+// the samples whose image lands near it); no selected face gives none.
+TEST(Evaluate, PairedSymmetryErrorIsMeasuredOnTheSelectedFaces) {
+  IndexedMesh m = test::symmetricBlob(3);
+  const Plane plane(Vec3::UnitX(), 0.0);
+  const double diagonal = boundingBox(m.positions).diagonal();
+  std::vector<char> front(m.numFaces(), 0), back(m.numFaces(), 0);
+  for (std::size_t f = 0; f < m.numFaces(); ++f) {
+    double y = 0.0;
+    for (int v : m.triangles[f]) y += m.positions[v].y();
+    (y > 0.0 ? front : back)[f] = 1;
+  }
+  const auto exact = pairedSymmetryError(m, plane, front, 4000, 1);
+  ASSERT_TRUE(exact.has_value());
+  EXPECT_LT(exact->rms, 1e-12);
+  EXPECT_LT(exact->max, 1e-12);
+  // Move a vertex on the front, well off the plane, outwards by 1 % of the diagonal.
+  int moved = -1;
+  for (std::size_t v = 0; v < m.numVertices() && moved < 0; ++v)
+    if (m.positions[v].y() > 0.5 && m.positions[v].x() > 0.3) moved = static_cast<int>(v);
+  ASSERT_GE(moved, 0);
+  m.positions[moved] += 0.01 * diagonal * m.positions[moved].normalized();
+  const auto frontError = pairedSymmetryError(m, plane, front, 4000, 1);
+  const auto backError = pairedSymmetryError(m, plane, back, 4000, 1);
+  ASSERT_TRUE(frontError && backError);
+  EXPECT_GT(frontError->max, 0.005);
+  EXPECT_GT(frontError->rms, 1e-5);
+  EXPECT_LT(backError->max, 1e-12);
+  EXPECT_FALSE(
+      pairedSymmetryError(m, plane, std::vector<char>(m.numFaces(), 0), 4000, 1).has_value());
+  EXPECT_THROW(pairedSymmetryError(m, plane, std::vector<char>(3, 1), 4000, 1), UsageError);
 }
 
 TEST(Evaluate, FlagsNonManifoldAndMisoriented) {

@@ -288,6 +288,10 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
       const PlantedRemesh r = remeshPlanted(input, motion.apply(MirrorSymmetricShape::symmetryPlane()));
       EXPECT_FALSE(r.result.meshing.fellBackToInput);
       EXPECT_LE(r.symmetryError, 1e-4);
+      // Which output faces lie in proxies that pair: here every one.
+      ASSERT_EQ(r.result.facePairedPlanes.size(), r.result.mesh.number_of_faces());
+      EXPECT_EQ(std::count(r.result.facePairedPlanes.begin(), r.result.facePairedPlanes.end(), 1u),
+                static_cast<long>(r.result.mesh.number_of_faces()));
       if (!jittered || !underSanitizer()) {
         EXPECT_EQ(r.mirroredFaces, 1.0);
         EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);

@@ -60,6 +60,21 @@ double symmetryError(const IndexedMesh& mesh, const Plane& plane, int samples, s
 // vertex of `mesh` to `mesh`, divided by `diagonal` (the mesh's own when 0).
 std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane, double diagonal = 0.0);
 
+// The symmetry error within the faces that pair (`selected`, one flag per face of `mesh`, e.g. the
+// faces of proxies that hold a patch on each side of the plane), divided by `diagonal` (the mesh's
+// own when 0): `rms` as symmetryError() over `samples` area-uniform samples of those faces (the
+// reflected sample's distance to all of `mesh`), `max` the largest distance from the reflection
+// of one of their vertices to `mesh` (corresponding points are exact mirror images, so anything
+// above round-off is a point that did not pair). None when no face with area is selected.
+struct PairedSymmetryError {
+  double rms = 0.0;
+  double max = 0.0;
+};
+std::optional<PairedSymmetryError> pairedSymmetryError(const IndexedMesh& mesh, const Plane& plane,
+                                                       const std::vector<char>& selected,
+                                                       int samples, std::uint64_t seed,
+                                                       double diagonal = 0.0);
+
 EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
                         const std::vector<Plane>& planes, const EvaluateOptions& options = {});
 

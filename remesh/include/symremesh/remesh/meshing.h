@@ -7,6 +7,7 @@
 #include "symremesh/remesh/partition.h"
 #include "symremesh/remesh/vertex_fit.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,9 @@ struct MeshingReport {
 struct MeshingResult {
   SurfaceMesh mesh;
   MeshingReport report;
+  // Per face of `mesh`: bit k set where the face's patch has a mirror patch in plane k, i.e. the
+  // face lies in a proxy that pairs across that plane (all 0 after a fallback to the input).
+  std::vector<std::uint32_t> facePairedPlanes;
 };
 
 // Meshes a partition: anchors and correspondences, chords and secondary points, the Dijkstra

@@ -17,6 +17,7 @@ struct RemeshResult {
   SurfaceMesh mesh;              // the simplified mesh: 2-manifold, oriented
   PartitionResult partition;
   MeshingReport meshing;
+  std::vector<std::uint32_t> facePairedPlanes;  // per face of `mesh` (MeshingResult)
   std::vector<StageTiming> timings;  // partition stages then meshing stages
 };
 
