@@ -405,6 +405,13 @@ int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, Dua
   return collapses;
 }
 
+// Points reverted onto their vertices stay mirror partners where the two vertices are mirror images
+// to within this x the diagonal: spot at 50 proxies, seed 1, lost the pairs of its 7
+// self-intersections' points, which the fit then moved apart (symmetry error 3.3e-5, 7.6e-4 at the
+// worst vertex). On a mesh symmetric only approximately the mirrored positions stood off the
+// surface (and mirrorPartners put them back every round), so farther pairs still split.
+constexpr double kRevertedPairOffset = 1e-4;
+
 int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const ValidityCheck& check,
                     ChordSet& chords, MeshPoints& points, RepairState& state) {
   if (state.level.empty()) state.level.assign(mesh.patches.size(), 0);
@@ -534,9 +541,15 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       moved[mesh.facePatch[mesh.vertexFaces[i]]] = 1;
     }
   };
+  // A pair whose vertices are mirror images to within kRevertedPairOffset stays a pair: mirrored
+  // at their vertices, they stand off the surface by at most half that.
   auto revertToVertex = [&](int p) {
     MeshPoint& point = points.points[p];
     if (point.atVertex) return;
+    const bool stillMirrored = point.partner >= 0 && point.plane >= 0 &&
+                               (mesh.reflect(point.plane, mesh.positions[point.vertex]) -
+                                mesh.positions[points.points[point.partner].vertex])
+                                       .norm() <= kRevertedPairOffset * mesh.diagonal;
     point.atVertex = true;
     point.position = mesh.positions[point.vertex];
     state.revertedPoints += 1;
@@ -545,10 +558,10 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
       MeshPoint& image = points.points[point.partner];
       image.atVertex = true;
       image.position = mesh.positions[image.vertex];
-      image.partner = image.plane = -1;
+      if (!stillMirrored) image.partner = image.plane = -1;
       markMoved(image.vertex);
     }
-    point.partner = point.plane = -1;
+    if (!stillMirrored) point.partner = point.plane = -1;
   };
   for (int p : check.intersectingPoints) revertToVertex(p);
   // Phase 1c: intersecting triangles whose points were already back on the surface split where

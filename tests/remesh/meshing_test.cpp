@@ -456,6 +456,34 @@ TEST(RemeshSurface, NoFeatureIsLostOnTheBunny) {
   EXPECT_LT(e.rmsd, 0.015);
 }
 
+// Spot is a mirror image to 2.9e-5 of its diagonal, vertex for vertex on most of it. At 50
+// proxies, seed 1, with its plane as `remesh --planes` gives it, the repair reverts the points of 7
+// self-intersecting faces onto their vertices; those pairs used to split, and the fit then moved
+// them apart (symmetry error 3.3e-5, 7.6e-4 at the worst vertex). Now they stay pairs and the
+// output is an exact mirror image, within the proxies that pair too.
+TEST(RemeshSurface, SpotStaysAMirrorImageThroughTheSelfIntersectionRepair) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "spot.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  SymmetryPlane plane;  // `symremesh detect --max-planes 1` on spot.obj
+  plane.plane = Plane(Vec3(0.9999999999886774, -4.682187331702432e-06, -8.499821943080098e-07),
+                      -5.773343804020721e-06);
+  RemeshOptions options;
+  options.partition.proxies = 50;
+  options.partition.seed = 1;
+  const RemeshResult r = remeshSurface(repaired.mesh, {plane}, options);
+  ASSERT_TRUE(r.meshing.valid);
+  ASSERT_FALSE(r.meshing.notes.empty());
+  EXPECT_NE(r.meshing.notes.front().find(" self-intersections"), std::string::npos);
+  EXPECT_EQ(r.meshing.notes.front().find(" 0 self-intersections"), std::string::npos);
+  const IndexedMesh output = toIndexedMesh(r.mesh);
+  EXPECT_LE(symmetryError(output, plane.plane, 20000, 3), 1e-12);
+  std::vector<char> paired(output.numFaces(), 0);
+  for (std::size_t f = 0; f < paired.size(); ++f) paired[f] = r.facePairedPlanes[f] & 1;
+  const auto within = pairedSymmetryError(output, plane.plane, paired, 20000, 3);
+  ASSERT_TRUE(within.has_value());
+  EXPECT_LE(within->max, 1e-12);
+}
+
 TEST(RemeshSurface, PlainModeOnARealMesh) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "bunny-small.off");
   const RepairResult repaired = repairMesh(readMeshFile(path));
