@@ -41,7 +41,9 @@ class DistanceField {
   TriangleTree tree_;
 };
 
-std::vector<Vec3> sampleSurface(const IndexedMesh& mesh, int count, std::uint64_t seed) {
+// Area-uniform samples; with `faces`, the face of each.
+std::vector<Vec3> sampleSurface(const IndexedMesh& mesh, int count, std::uint64_t seed,
+                                std::vector<int>* faces = nullptr) {
   std::vector<double> cumulative(mesh.numFaces());
   double total = 0.0;
   for (std::size_t f = 0; f < mesh.numFaces(); ++f) {
@@ -65,6 +67,7 @@ std::vector<Vec3> sampleSurface(const IndexedMesh& mesh, int count, std::uint64_
     const auto& t = mesh.triangles[f];
     const Vec3& a = mesh.positions[t[0]];
     samples.push_back(a + r1 * (mesh.positions[t[1]] - a) + r2 * (mesh.positions[t[2]] - a));
+    if (faces) faces->push_back(static_cast<int>(f));
   }
   return samples;
 }
@@ -194,38 +197,16 @@ std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane
   return out;
 }
 
-std::optional<PairedSymmetryError> pairedSymmetryError(const IndexedMesh& mesh, const Plane& plane,
-                                                       const std::vector<char>& selected,
-                                                       int samples, std::uint64_t seed,
-                                                       double diagonal) {
-  if (selected.size() != mesh.numFaces())
-    throw UsageError("pairedSymmetryError: one flag per face is needed");
-  if (diagonal <= 0.0) diagonal = boundingBox(mesh.positions).diagonal();
-  IndexedMesh part;  // the selected faces, on all the vertices
-  part.positions = mesh.positions;
-  for (std::size_t f = 0; f < mesh.numFaces(); ++f)
-    if (selected[f]) part.triangles.push_back(mesh.triangles[f]);
-  double area = 0.0;
-  for (std::size_t f = 0; f < part.numFaces(); ++f) area += triangleArea(part, f);
-  if (!(area > 0.0) || !(diagonal > 0.0)) return std::nullopt;
-  std::vector<char> used(mesh.numVertices(), 0);
-  for (const auto& t : part.triangles)
-    for (int v : t) used[v] = 1;
-  std::vector<Vec3> points = sampleSurface(part, samples, seed);
-  const std::size_t sampled = points.size();
-  for (std::size_t v = 0; v < mesh.numVertices(); ++v)
-    if (used[v]) points.push_back(mesh.positions[v]);
-  for (Vec3& p : points) p = plane.reflectPoint(p);
-  const std::vector<double> d = DistanceField(mesh).distances(points);
-  PairedSymmetryError e;
-  e.rms = rms(std::vector<double>(d.begin(), d.begin() + sampled)) / diagonal;
-  e.max = maxOf(std::vector<double>(d.begin() + sampled, d.end())) / diagonal;
-  return e;
-}
-
 EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
-                        const std::vector<Plane>& planes, const EvaluateOptions& options) {
+                        const std::vector<Plane>& planes, const EvaluateOptions& options,
+                        const std::vector<std::vector<char>>& selectedFaces) {
   options.validate();
+  if (!selectedFaces.empty()) {
+    if (selectedFaces.size() != planes.size())
+      throw UsageError("evaluate: one face selection per plane is needed");
+    for (const std::vector<char>& s : selectedFaces)
+      if (s.size() != result.numFaces()) throw UsageError("evaluate: one flag per face is needed");
+  }
   EvaluateResult r;
   r.diagonal = boundingBox(original.positions).diagonal();
   if (!(r.diagonal > 0.0)) throw InputError("original mesh has zero extent");
@@ -233,7 +214,9 @@ EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
   r.result = meshStats(result, options.selfIntersections);
 
   const std::vector<Vec3> sa = sampleSurface(original, options.samples, options.seed);
-  const std::vector<Vec3> sb = sampleSurface(result, options.samples, options.seed + 1);
+  std::vector<int> sampleFace;
+  const std::vector<Vec3> sb = sampleSurface(result, options.samples, options.seed + 1,
+                                             selectedFaces.empty() ? nullptr : &sampleFace);
   const DistanceField fa(original), fb(result);
   const std::vector<double> dab = fb.distances(sa);
   const std::vector<double> dba = fa.distances(sb);
@@ -246,7 +229,32 @@ EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
     for (Vec3& p : ra) p = plane.reflectPoint(p);
     for (Vec3& p : rb) p = plane.reflectPoint(p);
     r.symmetryErrorOriginal.push_back(rms(fa.distances(ra)) / r.diagonal);
-    r.symmetryErrorResult.push_back(rms(fb.distances(rb)) / r.diagonal);
+    const std::vector<double> db = fb.distances(rb);
+    r.symmetryErrorResult.push_back(rms(db) / r.diagonal);
+    if (selectedFaces.empty()) continue;
+    const std::vector<char>& selected = selectedFaces[r.symmetryErrorSelected.size()];
+    std::vector<double> onSelected;
+    for (std::size_t i = 0; i < db.size(); ++i)
+      if (selected[sampleFace[i]]) onSelected.push_back(db[i]);
+    std::vector<char> used(result.numVertices(), 0);
+    std::size_t count = 0;
+    for (std::size_t f = 0; f < result.numFaces(); ++f) {
+      if (!selected[f]) continue;
+      ++count;
+      for (int v : result.triangles[f]) used[v] = 1;
+    }
+    if (onSelected.empty()) {
+      r.symmetryErrorSelected.push_back(std::nullopt);
+      continue;
+    }
+    std::vector<Vec3> vertices;
+    for (std::size_t v = 0; v < result.numVertices(); ++v)
+      if (used[v]) vertices.push_back(plane.reflectPoint(result.positions[v]));
+    SelectedSymmetryError e;
+    e.rms = rms(onSelected) / r.diagonal;
+    e.max = maxOf(fb.distances(vertices)) / r.diagonal;
+    e.faceFraction = static_cast<double>(count) / static_cast<double>(result.numFaces());
+    r.symmetryErrorSelected.push_back(e);
   }
   return r;
 }

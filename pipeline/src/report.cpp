@@ -31,15 +31,28 @@ nlohmann::json toJson(const MeshStats& s) {
 }
 
 nlohmann::json toJson(const EvaluateResult& r) {
-  return {{"rmsd", r.rmsd},
-          {"hausdorff", r.hausdorff},
-          {"rms_original_to_result", r.rmsForward},
-          {"rms_result_to_original", r.rmsBackward},
-          {"symmetry_error", r.symmetryErrorResult},
-          {"symmetry_error_original", r.symmetryErrorOriginal},
-          {"diagonal", r.diagonal},
-          {"original", toJson(r.original)},
-          {"result", toJson(r.result)}};
+  nlohmann::json j = {{"rmsd", r.rmsd},
+                      {"hausdorff", r.hausdorff},
+                      {"rms_original_to_result", r.rmsForward},
+                      {"rms_result_to_original", r.rmsBackward},
+                      {"symmetry_error", r.symmetryErrorResult},
+                      {"symmetry_error_original", r.symmetryErrorOriginal},
+                      {"diagonal", r.diagonal},
+                      {"original", toJson(r.original)},
+                      {"result", toJson(r.result)}};
+  if (!r.symmetryErrorSelected.empty()) {  // the faces of proxies that pair (run, remesh)
+    nlohmann::json rmsOf = nlohmann::json::array(), maxOf = nlohmann::json::array(),
+                   fraction = nlohmann::json::array();
+    for (const auto& e : r.symmetryErrorSelected) {
+      rmsOf.push_back(e ? nlohmann::json(e->rms) : nlohmann::json(nullptr));
+      maxOf.push_back(e ? nlohmann::json(e->max) : nlohmann::json(nullptr));
+      fraction.push_back(e ? e->faceFraction : 0.0);
+    }
+    j["symmetry_error_paired"] = rmsOf;
+    j["symmetry_error_paired_max"] = maxOf;
+    j["paired_face_fraction"] = fraction;
+  }
+  return j;
 }
 
 nlohmann::json toJson(const std::vector<StageTiming>& timings) {

@@ -15,7 +15,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <optional>
 #include <set>
 
 namespace symremesh {
@@ -282,26 +281,12 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   if (o.remesh && o.evaluate) {
     t0 = Clock::now();
     reportProgress(progress, "evaluate", 0.0);
-    report["evaluate"] = toJson(evaluate(input, output, plainPlanes(planes), o.evaluation));
-    // Within the proxies that pair across each plane (the 1e-6 target).
-    nlohmann::json paired = nlohmann::json::array(), pairedMax = nlohmann::json::array();
-    nlohmann::json pairedFaces = nlohmann::json::array();
-    const double diagonal = report["evaluate"]["diagonal"].get<double>();
-    for (std::size_t k = 0; k < planes.size(); ++k) {
-      std::vector<char> selected(output.numFaces(), 0);
-      std::size_t count = 0;
+    // The faces of proxies that pair across each plane (the 1e-6 target is on them).
+    std::vector<std::vector<char>> paired(planes.size(), std::vector<char>(output.numFaces(), 0));
+    for (std::size_t k = 0; k < planes.size() && k < 32; ++k)
       for (std::size_t f = 0; f < output.numFaces() && f < remeshed.facePairedPlanes.size(); ++f)
-        if (k < 32 && (remeshed.facePairedPlanes[f] >> k & 1)) selected[f] = 1, ++count;
-      const std::optional<PairedSymmetryError> e = pairedSymmetryError(
-          output, planes[k].plane, selected, o.evaluation.samples, o.evaluation.seed + 1, diagonal);
-      paired.push_back(e ? nlohmann::json(e->rms) : nlohmann::json(nullptr));
-      pairedMax.push_back(e ? nlohmann::json(e->max) : nlohmann::json(nullptr));
-      pairedFaces.push_back(output.numFaces() > 0 ? static_cast<double>(count) / output.numFaces()
-                                                  : 0.0);
-    }
-    report["evaluate"]["symmetry_error_paired"] = paired;
-    report["evaluate"]["symmetry_error_paired_max"] = pairedMax;
-    report["evaluate"]["paired_face_fraction"] = pairedFaces;
+        paired[k][f] = remeshed.facePairedPlanes[f] >> k & 1;
+    report["evaluate"] = toJson(evaluate(input, output, plainPlanes(planes), o.evaluation, paired));
     timings.push_back({"evaluate", secondsSince(t0)});
   }
 

@@ -45,10 +45,11 @@ TEST(Evaluate, AsymmetryIsMeasured) {
   EXPECT_GT(e, 1e-3);
 }
 
-// Within the selected faces: 0 on an exact mirror image; a moved vertex of a selected face shows
-// in the maximum at its full distance and in the RMS; a moved vertex elsewhere in neither (beyond
-// the samples whose image lands near it); no selected face gives none.
-TEST(Evaluate, PairedSymmetryErrorIsMeasuredOnTheSelectedFaces) {
+// On selected faces: 0 on an exact mirror image; a moved vertex of a selected face shows in the
+// maximum at its full distance and in the RMS; a moved vertex elsewhere in neither (beyond the
+// samples whose image lands near it); no selected face gives none; a selection of the wrong size
+// is refused.
+TEST(Evaluate, SymmetryErrorOnSelectedFaces) {
   IndexedMesh m = test::symmetricBlob(3);
   const Plane plane(Vec3::UnitX(), 0.0);
   const double diagonal = boundingBox(m.positions).diagonal();
@@ -58,25 +59,34 @@ TEST(Evaluate, PairedSymmetryErrorIsMeasuredOnTheSelectedFaces) {
     for (int v : m.triangles[f]) y += m.positions[v].y();
     (y > 0.0 ? front : back)[f] = 1;
   }
-  const auto exact = pairedSymmetryError(m, plane, front, 4000, 1);
-  ASSERT_TRUE(exact.has_value());
-  EXPECT_LT(exact->rms, 1e-12);
-  EXPECT_LT(exact->max, 1e-12);
+  EvaluateOptions o;
+  o.samples = 4000;
+  o.selfIntersections = false;
+  const auto exact = evaluate(m, m, {plane}, o, {front}).symmetryErrorSelected;
+  ASSERT_EQ(exact.size(), 1u);
+  ASSERT_TRUE(exact[0].has_value());
+  EXPECT_LT(exact[0]->rms, 1e-12);
+  EXPECT_LT(exact[0]->max, 1e-12);
+  EXPECT_NEAR(exact[0]->faceFraction, 0.5, 0.1);
+  EXPECT_TRUE(evaluate(m, m, {plane}, o).symmetryErrorSelected.empty());
   // Move a vertex on the front, well off the plane, outwards by 1 % of the diagonal.
   int moved = -1;
   for (std::size_t v = 0; v < m.numVertices() && moved < 0; ++v)
     if (m.positions[v].y() > 0.5 && m.positions[v].x() > 0.3) moved = static_cast<int>(v);
   ASSERT_GE(moved, 0);
   m.positions[moved] += 0.01 * diagonal * m.positions[moved].normalized();
-  const auto frontError = pairedSymmetryError(m, plane, front, 4000, 1);
-  const auto backError = pairedSymmetryError(m, plane, back, 4000, 1);
-  ASSERT_TRUE(frontError && backError);
-  EXPECT_GT(frontError->max, 0.005);
-  EXPECT_GT(frontError->rms, 1e-5);
-  EXPECT_LT(backError->max, 1e-12);
-  EXPECT_FALSE(
-      pairedSymmetryError(m, plane, std::vector<char>(m.numFaces(), 0), 4000, 1).has_value());
-  EXPECT_THROW(pairedSymmetryError(m, plane, std::vector<char>(3, 1), 4000, 1), UsageError);
+  const auto both = evaluate(m, m, {plane, plane}, o, {front, back}).symmetryErrorSelected;
+  ASSERT_EQ(both.size(), 2u);
+  ASSERT_TRUE(both[0] && both[1]);
+  EXPECT_GT(both[0]->max, 0.005);
+  EXPECT_GT(both[0]->rms, 1e-5);
+  EXPECT_LT(both[1]->max, 1e-12);
+  const auto none =
+      evaluate(m, m, {plane}, o, {std::vector<char>(m.numFaces(), 0)}).symmetryErrorSelected;
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_FALSE(none[0].has_value());
+  EXPECT_THROW(evaluate(m, m, {plane}, o, {std::vector<char>(3, 1)}), UsageError);
+  EXPECT_THROW(evaluate(m, m, {plane}, o, {front, back}), UsageError);
 }
 
 TEST(Evaluate, FlagsNonManifoldAndMisoriented) {

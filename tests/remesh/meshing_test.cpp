@@ -476,12 +476,13 @@ TEST(RemeshSurface, SpotStaysAMirrorImageThroughTheSelfIntersectionRepair) {
   EXPECT_NE(r.meshing.notes.front().find(" self-intersections"), std::string::npos);
   EXPECT_EQ(r.meshing.notes.front().find(" 0 self-intersections"), std::string::npos);
   const IndexedMesh output = toIndexedMesh(r.mesh);
-  EXPECT_LE(symmetryError(output, plane.plane, 20000, 3), 1e-12);
   std::vector<char> paired(output.numFaces(), 0);
   for (std::size_t f = 0; f < paired.size(); ++f) paired[f] = r.facePairedPlanes[f] & 1;
-  const auto within = pairedSymmetryError(output, plane.plane, paired, 20000, 3);
-  ASSERT_TRUE(within.has_value());
-  EXPECT_LE(within->max, 1e-12);
+  const EvaluateResult e =
+      evaluate(toIndexedMesh(repaired.mesh), output, {plane.plane}, fastEvaluation(), {paired});
+  EXPECT_LE(e.symmetryErrorResult[0], 1e-12);
+  ASSERT_TRUE(e.symmetryErrorSelected[0].has_value());
+  EXPECT_LE(e.symmetryErrorSelected[0]->max, 1e-12);
 }
 
 TEST(RemeshSurface, PlainModeOnARealMesh) {

@@ -36,6 +36,15 @@ struct MeshStats {
   std::optional<bool> selfIntersecting;  // unknown when not tested or not manifold
 };
 
+// The symmetry error of a result on a subset of its faces, over the diagonal.
+struct SelectedSymmetryError {
+  double rms = 0.0;           // RMS over the result's samples on those faces (as symmetryError)
+  double max = 0.0;           // largest distance from a reflected vertex of those faces to the
+                              // result: corresponding points are exact mirror images, so
+                              // anything above round-off is a point that did not pair
+  double faceFraction = 0.0;  // the share of the result's faces selected
+};
+
 struct EvaluateResult {
   double rmsd = 0.0;            // two-sided RMS distance / diagonal
   double hausdorff = 0.0;       // two-sided max sample distance / diagonal
@@ -43,6 +52,8 @@ struct EvaluateResult {
   double rmsBackward = 0.0;     // result samples to original / diagonal
   std::vector<double> symmetryErrorResult;    // per plane, of the result
   std::vector<double> symmetryErrorOriginal;  // per plane, of the original (for reference)
+  // Per plane, with selectedFaces: on the selected faces (none where no face with area is).
+  std::vector<std::optional<SelectedSymmetryError>> symmetryErrorSelected;
   double diagonal = 0.0;        // the original's bounding-box diagonal
   MeshStats original;
   MeshStats result;
@@ -60,22 +71,12 @@ double symmetryError(const IndexedMesh& mesh, const Plane& plane, int samples, s
 // vertex of `mesh` to `mesh`, divided by `diagonal` (the mesh's own when 0).
 std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane, double diagonal = 0.0);
 
-// The symmetry error within the faces that pair (`selected`, one flag per face of `mesh`, e.g. the
-// faces of proxies that hold a patch on each side of the plane), divided by `diagonal` (the mesh's
-// own when 0): `rms` as symmetryError() over `samples` area-uniform samples of those faces (the
-// reflected sample's distance to all of `mesh`), `max` the largest distance from the reflection
-// of one of their vertices to `mesh` (corresponding points are exact mirror images, so anything
-// above round-off is a point that did not pair). None when no face with area is selected.
-struct PairedSymmetryError {
-  double rms = 0.0;
-  double max = 0.0;
-};
-std::optional<PairedSymmetryError> pairedSymmetryError(const IndexedMesh& mesh, const Plane& plane,
-                                                       const std::vector<char>& selected,
-                                                       int samples, std::uint64_t seed,
-                                                       double diagonal = 0.0);
-
+// Evaluates `result` against `original` for the given planes. With `selectedFaces` (one flag
+// vector per plane, one flag per face of `result`, e.g. the faces of proxies that hold a patch on
+// each side of that plane) the result's symmetry error is also measured on those faces alone
+// (EvaluateResult::symmetryErrorSelected), from the same samples and distance queries.
 EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
-                        const std::vector<Plane>& planes, const EvaluateOptions& options = {});
+                        const std::vector<Plane>& planes, const EvaluateOptions& options = {},
+                        const std::vector<std::vector<char>>& selectedFaces = {});
 
 }  // namespace symremesh
