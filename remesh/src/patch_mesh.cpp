@@ -33,11 +33,14 @@ Vec3 faceCentroid(const PatchMesh& pm, int f) {
   return (pm.positions[t[0]] + pm.positions[t[1]] + pm.positions[t[2]]) / 3.0;
 }
 
-Vec3 faceNormal(const PatchMesh& pm, int f) {
+// Along the face normal, twice the face's area long.
+Vec3 faceAreaNormal(const PatchMesh& pm, int f) {
   const auto& t = pm.triangles[f];
-  return (pm.positions[t[1]] - pm.positions[t[0]])
-      .cross(pm.positions[t[2]] - pm.positions[t[0]])
-      .normalized();
+  return (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]);
+}
+
+Vec3 faceNormal(const PatchMesh& pm, int f) {
+  return faceAreaNormal(pm, f).normalized();
 }
 
 int findRoot(std::vector<int>& parent, int x) {
@@ -149,22 +152,21 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
                         pm.patches[twin].normal);
   };
   // How well patch p's faces fit neighbour x's plane: their area normal against x's normal.
-  auto fit = [&](int p, int x) {
+  // (the unit area normal of p's faces, zero when they have no area, once per patch).
+  auto areaNormal = [&](int p) {
     Vec3 normal = Vec3::Zero();
-    for (int f : facesOf[p]) {
-      const auto& t = pm.triangles[f];
-      normal +=
-          (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]);
-    }
-    return normal.norm() > 0.0 ? normal.normalized().dot(pm.patches[x].normal) : 0.0;
+    for (int f : facesOf[p]) normal += faceAreaNormal(pm, f);
+    return normal.norm() > 0.0 ? Vec3(normal.normalized()) : Vec3(Vec3::Zero());
   };
+  auto fit = [&](const Vec3& normal, int x) { return normal.dot(pm.patches[x].normal); };
   // The neighbour sharing most edges, ties broken by the fit, then by index.
   auto bestNeighbour = [&](int p, const std::map<int, int>& shared) {
     int best = -1, count = 0;
     double bestFit = 0.0;
+    const Vec3 normal = areaNormal(p);
     for (const auto& [x, n] : shared) {
       if (best >= 0 && n < count) continue;
-      const double f = fit(p, x);
+      const double f = fit(normal, x);
       if (best < 0 || n > count || f > bestFit) best = x, count = n, bestFit = f;
     }
     return best;
@@ -216,9 +218,10 @@ void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& 
         auto rank = [&](int x) { return mirrorOf[x] >= 0 ? std::min(x, mirrorOf[x]) : x; };
         int into = -1;
         double intoFit = 0.0;
+        const Vec3 normal = areaNormal(smallest);
         for (const auto& [x, count] : shared) {
           if (count != bestHere) continue;
-          const double f = fit(smallest, x);
+          const double f = fit(normal, x);
           if (into < 0 || mirrorIsBest(x) > mirrorIsBest(into) ||
               (mirrorIsBest(x) == mirrorIsBest(into) &&
                (f > intoFit || (f == intoFit && rank(x) < rank(into)))))
