@@ -1,6 +1,7 @@
 // Soup → 2-manifold oriented Surface_mesh. Phases: weld (spatial hash, tolerance relative to the
-// diagonal), drop degenerate and duplicate faces, orient and split non-manifold simplices (CGAL
-// Polygon_mesh_processing::orient_polygon_soup), build the mesh, orient closed components outward.
+// diagonal), drop degenerate and duplicate faces and two-faced flaps, orient and split non-manifold
+// simplices (CGAL Polygon_mesh_processing::orient_polygon_soup), build the mesh, orient closed
+// components outward.
 #include "symremesh/pipeline/repair.h"
 
 #include "symremesh/core/errors.h"
@@ -30,6 +31,91 @@ struct CellHash {
     return h;
   }
 };
+
+std::array<long long, 3> sortedKey(const std::array<int, 3>& t) {
+  std::array<long long, 3> key{t[0], t[1], t[2]};
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+// Keeps the first face on every vertex set. A face and its reversed copy that hang off one edge
+// as a flap of zero thickness are both dropped: the flap's other two edges belong to no other
+// face, and the edge it hangs from has exactly two other faces, none of them duplicated (so
+// two-sided sheets, whose every face has a reversed copy, are kept). A fan triangulation of a
+// quad pinched onto a symmetry plane makes such flaps, and keeping one copy of one would orient
+// the plane's face towards one side and leave the other side without its mirror image.
+std::vector<std::array<int, 3>> dropDuplicatesAndFlaps(const std::vector<std::array<int, 3>>& faces,
+                                                       RepairReport& report) {
+  struct Copies {
+    int first = -1;  // index of the kept face
+    int same = 0;    // later copies in the first one's orientation
+    int reversed = 0;
+  };
+  std::unordered_map<std::array<long long, 3>, Copies, CellHash> copies;
+  copies.reserve(faces.size());
+  struct EdgeUse {
+    int count = 0;
+    std::array<int, 4> faces{};  // the first four faces on the edge
+  };
+  std::unordered_map<std::array<long long, 3>, EdgeUse, CellHash> edgeUse;  // key {lo, hi, 0}
+  edgeUse.reserve(2 * faces.size());
+  auto edgeKey = [](int a, int b) {
+    return std::array<long long, 3>{std::min(a, b), std::max(a, b), 0};
+  };
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const auto& t = faces[f];
+    for (int k = 0; k < 3; ++k) {
+      EdgeUse& e = edgeUse[edgeKey(t[k], t[(k + 1) % 3])];
+      if (e.count < 4) e.faces[e.count] = static_cast<int>(f);
+      ++e.count;
+    }
+    Copies& c = copies[sortedKey(t)];
+    if (c.first < 0) {
+      c.first = static_cast<int>(f);
+      continue;
+    }
+    const auto& u = faces[c.first];
+    const int k = static_cast<int>(std::find(u.begin(), u.end(), t[0]) - u.begin());
+    (u[(k + 1) % 3] == t[1] ? c.same : c.reversed) += 1;
+  }
+  auto isDuplicated = [&](const std::array<int, 3>& t) {
+    const Copies& c = copies.at(sortedKey(t));
+    return c.same + c.reversed > 0;
+  };
+  auto isFlap = [&](const std::array<int, 3>& t, const Copies& c) {
+    if (c.same != 0 || c.reversed != 1) return false;
+    int hinges = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const EdgeUse& e = edgeUse.at(edgeKey(a, b));
+      if (e.count == 2) continue;
+      if (e.count != 4 || ++hinges > 1) return false;
+      for (int f : e.faces) {
+        if (sortedKey(faces[f]) != sortedKey(t) && isDuplicated(faces[f])) return false;
+      }
+    }
+    return hinges == 1;
+  };
+  std::vector<std::array<int, 3>> out;
+  out.reserve(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Copies& c = copies.at(sortedKey(faces[f]));
+    if (c.first != static_cast<int>(f)) {
+      if (isFlap(faces[c.first], c)) {
+        ++report.flapFaces;
+      } else {
+        ++report.duplicateFaces;
+      }
+      continue;
+    }
+    if (isFlap(faces[f], c)) {
+      ++report.flapFaces;
+      continue;
+    }
+    out.push_back(faces[f]);
+  }
+  return out;
+}
 
 // Maps every vertex to a representative within `tol` (first come, first served, deterministic).
 std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, const Vec3& origin) {
@@ -84,14 +170,15 @@ void RepairOptions::validate() const {
 
 bool RepairReport::changedAnything() const {
   return weldedVertices || unreferencedVertices || degenerateFaces || duplicateFaces ||
-         reorientedFaces || splitVertices;
+         flapFaces || reorientedFaces || splitVertices;
 }
 
 std::string RepairReport::summary() const {
   std::ostringstream s;
   s << "repair: " << inputFaces << " faces in, " << outputFaces << " out; welded " << weldedVertices
     << " vertices, dropped " << unreferencedVertices << " unused vertices, " << degenerateFaces
-    << " degenerate and " << duplicateFaces << " duplicate faces, flipped " << reorientedFaces
+    << " degenerate and " << duplicateFaces << " duplicate faces and " << flapFaces
+    << " flap faces, flipped " << reorientedFaces
     << " faces, split " << splitVertices << " non-manifold vertex copies; " << components
     << (components == 1 ? " component, " : " components, ") << borderEdges << " border edges";
   return s.str();
@@ -119,10 +206,8 @@ RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
 
   // 2. Drop degenerate faces (repeated vertex or no area relative to the longest edge) and
   //    duplicates (same vertex set, either orientation).
-  std::vector<std::array<int, 3>> faces;
-  faces.reserve(soup.numFaces());
-  std::unordered_map<std::array<long long, 3>, int, CellHash> seen;
-  seen.reserve(soup.numFaces());
+  std::vector<std::array<int, 3>> kept;
+  kept.reserve(soup.numFaces());
   for (const auto& t0 : soup.triangles) {
     const std::array<int, 3> t{rep[t0[0]], rep[t0[1]], rep[t0[2]]};
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
@@ -137,14 +222,9 @@ RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
       ++report.degenerateFaces;
       continue;
     }
-    std::array<long long, 3> key{t[0], t[1], t[2]};
-    std::sort(key.begin(), key.end());
-    if (!seen.emplace(key, 1).second) {
-      ++report.duplicateFaces;
-      continue;
-    }
-    faces.push_back(t);
+    kept.push_back(t);
   }
+  const std::vector<std::array<int, 3>> faces = dropDuplicatesAndFlaps(kept, report);
   if (faces.empty()) throw InputError("all faces are degenerate");
 
   // Compact the vertices.

@@ -8,6 +8,7 @@ nlohmann::json toJson(const RepairReport& r) {
   return {{"input_vertices", r.inputVertices},   {"input_faces", r.inputFaces},
           {"welded_vertices", r.weldedVertices}, {"unreferenced_vertices", r.unreferencedVertices},
           {"degenerate_faces", r.degenerateFaces}, {"duplicate_faces", r.duplicateFaces},
+          {"flap_faces", r.flapFaces},
           {"reoriented_faces", r.reorientedFaces}, {"split_vertices", r.splitVertices},
           {"components", r.components},          {"border_edges", r.borderEdges},
           {"output_vertices", r.outputVertices}, {"output_faces", r.outputFaces}};

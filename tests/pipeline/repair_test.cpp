@@ -71,6 +71,42 @@ TEST(Repair, DropsDegenerateAndDuplicateFaces) {
   expectValid(r.mesh, false);
 }
 
+// A triangle and its reversed copy hanging off an edge of a closed mesh (what fanning a quad
+// pinched onto a symmetry plane makes: suzanne.obj has one) are both dropped, so the sphere stays
+// closed and one piece. Keeping one copy made the edge non-manifold, split the copy off as its
+// own component and left it facing one side of the plane only.
+TEST(Repair, DropsAZeroThicknessFlapWithBothCopies) {
+  IndexedMesh m = test::icosphere(2);
+  const auto t = m.triangles[7];
+  const int tip = static_cast<int>(m.positions.size());
+  m.positions.push_back(0.5 * (m.positions[t[0]] + m.positions[t[1]]) + 0.3 * Vec3::UnitZ());
+  m.triangles.push_back({t[0], t[1], tip});
+  m.triangles.push_back({t[1], t[0], tip});
+  const RepairResult r = repairMesh(m);
+  EXPECT_EQ(r.report.flapFaces, 2);
+  EXPECT_EQ(r.report.duplicateFaces, 0);
+  EXPECT_EQ(r.report.unreferencedVertices, 1);
+  EXPECT_EQ(r.report.splitVertices, 0);
+  EXPECT_EQ(r.report.components, 1);
+  EXPECT_EQ(r.report.outputFaces, 320);
+  expectValid(r.mesh, true);
+}
+
+// A two-sided sheet (every face with its reversed copy) is no flap: one copy of each face stays.
+TEST(Repair, KeepsOneSideOfATwoSidedSheet) {
+  IndexedMesh m = test::gridPatch(4);
+  const std::size_t faces = m.triangles.size();
+  for (std::size_t f = 0; f < faces; ++f) {
+    const auto t = m.triangles[f];
+    m.triangles.push_back({t[2], t[1], t[0]});
+  }
+  const RepairResult r = repairMesh(m);
+  EXPECT_EQ(r.report.flapFaces, 0);
+  EXPECT_EQ(r.report.duplicateFaces, static_cast<long>(faces));
+  EXPECT_EQ(r.report.outputFaces, static_cast<long>(faces));
+  expectValid(r.mesh, false);
+}
+
 TEST(Repair, SplitsANonManifoldFanAndBowtie) {
   // Three triangles on one edge, plus two triangles meeting at a single vertex.
   IndexedMesh m;

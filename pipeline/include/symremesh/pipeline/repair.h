@@ -25,6 +25,7 @@ struct RepairReport {
   long unreferencedVertices = 0;  // vertices no face used, dropped
   long degenerateFaces = 0;       // faces with repeated vertices or zero area, dropped
   long duplicateFaces = 0;        // faces on the same vertices as an earlier one, dropped
+  long flapFaces = 0;             // a face and its reversed copy hanging off one edge, both dropped
   long reorientedFaces = 0;       // faces whose orientation was flipped
   long splitVertices = 0;         // copies made to split non-manifold edges and vertices
   long components = 0;
