@@ -244,6 +244,15 @@ struct VsaPartitioner::Impl {
         continue;
       }
       for (std::size_t f = 0; f < n; ++f) support[k][f] = given[part.split.originalFace[f]];
+      // The given support is sampled, so a face and its mirror image can land on either side of
+      // minSupport; a pair of faces that are each other's mirror face shares the mean.
+      for (std::size_t f = 0; f < n; ++f) {
+        const int g = part.mirrorFace[k][f];
+        if (g > static_cast<int>(f) && part.mirrorFace[k][g] == static_cast<int>(f)) {
+          const float mean = 0.5f * (support[k][f] + support[k][g]);
+          support[k][f] = support[k][g] = mean;
+        }
+      }
     }
     timings.push_back({"mirror maps", secondsSince(start)});
 

@@ -219,6 +219,26 @@ TEST(VsaPartition, GivenFaceSupportDecidesWhereMirrorsPair) {
   EXPECT_GT(mirrorConsistency(o.partition).mirroredFaceArea, 0.9);
 }
 
+// A sampled support can put a face and its mirror image on either side of minSupport; the two
+// share the mean, so a pair is supported on both sides or on neither.
+TEST(VsaPartition, MirrorFacesShareTheGivenSupport) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::symmetricBlob(3));
+  SymmetryPlane plane = userPlane(Plane(Vec3::UnitX(), 0.0));
+  for (auto f : mesh.faces()) {
+    Vec3 centroid = Vec3::Zero();
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) centroid += toVec3(mesh.point(v));
+    // Mean 0.525 >= minSupport; faces across the plane (their own mirror images) 0.6.
+    plane.faceSupport.push_back(centroid.x() > -1e-9 ? 0.6f : 0.45f);
+  }
+  const PartitionResult r = partitionSurface(mesh, {plane}, withProxies(24));
+  expectValidPartition(r.partition, 0.002);
+  const Partition& p = r.partition;
+  for (std::size_t f = 0; f < p.faceSymmetry.size(); ++f) {
+    EXPECT_EQ(p.faceSymmetry[f], 0) << "face " << f;
+  }
+  EXPECT_GT(mirrorConsistency(p).mirroredFaceArea, 0.9);
+}
+
 TEST(VsaPartition, SupportDistanceDecidesHowFarMirrorImagesMayLie) {
   // The blob moved off its plane by 1 % of its diagonal (2 % between a face and its mirror image
   // along x): the default support (0.01 of the diagonal; support >= 0.5 needs 0.005) refuses the
