@@ -117,4 +117,12 @@ MirrorConsistency mirrorConsistency(const Partition& partition, double proxyTole
   return out;
 }
 
+bool isMirrorImage(const Plane& plane, const Vec3& centroidF, const Vec3& normalF,
+                   const Vec3& centroidG, const Vec3& normalG, double diagonal) {
+  const Vec3 image = plane.reflectVector(normalG);
+  return std::abs(image.dot(centroidF - plane.reflectPoint(centroidG))) <=
+             kMirrorImageOffset * diagonal &&
+         (image - normalF).squaredNorm() <= kMirrorImageNormalDeviation;
+}
+
 }  // namespace symremesh

@@ -3,6 +3,7 @@
 #include "symremesh/remesh/patch_mesh.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/remesh/mirror_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -286,17 +287,13 @@ void keepLargestPieces(PatchMesh& pm) {
 
 constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviation <= 2 x the current
 constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
-// ... or, where the input is symmetric at the face (its mirror face reflects onto its plane within
-// this of the diagonal, and onto its normal within kMirrorLabelMinDeviation), <= 0.5 (41 degrees).
-// Two floods over the halves of an exactly mirrored mesh still part ways where two proxies fit
-// about equally, and the fit guard kept the follower side's own labels there (face.obj, 50
-// proxies, seed 6: one proxy with 621 and 2 faces on the two sides, symmetry error 4.4e-4; 8 of
-// 8 seeds exact at 50 and 100 proxies with this, 7 and 6 without). Such faces are 97 ... 100 % of
-// the exact mirrors (face.obj, spot, the teapot, suzanne) and 2.7 ... 3.7 % of scans whose halves
-// differ (Igea, Nefertiti, Max Planck; homer 11 %, the cow 80 %). Without
-// the 0.5 bound, faces whose mirror face fits its own proxy badly moved too: a ShapeNet soup at
-// 100 proxies went from RMSD 1.97e-3 to 3.50e-3 (bounds up to 1.0: 1.96e-3).
-constexpr double kMirroredFaceOffset = 1e-4;
+// ... or, where the input is symmetric at the face (isMirrorImage), <= 0.5 (41 degrees). Two
+// floods over the halves of an exactly mirrored mesh still part ways where two proxies fit about
+// equally, and the fit guard kept the follower side's own labels there (face.obj, 50 proxies,
+// seed 6: one proxy with 621 and 2 faces on the two sides, symmetry error 4.4e-4; 8 of 8 seeds
+// exact at 50 and 100 proxies with this, 7 and 6 without). Without the 0.5 bound, faces whose
+// mirror face fits its own proxy badly moved too: a ShapeNet soup at 100 proxies went from RMSD
+// 1.97e-3 to 3.50e-3 (bounds up to 1.0: 1.96e-3).
 constexpr double kMirrorLabelMaxDeviation = 0.5;
 
 // Relabels the supported faces on the negative side of each plane as the mirror image of the
@@ -334,11 +331,8 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
     // Not where the halves differ: the face must fit the new patch's plane about as well, unless
     // its mirror face is its mirror image there (the input symmetric at the face).
     const Vec3 n = faceNormal(pm, f);
-    const Vec3 image = partition.planes[k].reflectVector(faceNormal(pm, g));
-    const bool symmetricHere =
-        std::abs(image.dot(c - partition.planes[k].reflectPoint(faceCentroid(pm, g)))) <=
-            kMirroredFaceOffset * pm.diagonal &&
-        (image - n).squaredNorm() <= kMirrorLabelMinDeviation;
+    const bool symmetricHere = isMirrorImage(partition.planes[k], c, n, faceCentroid(pm, g),
+                                             faceNormal(pm, g), pm.diagonal);
     const Proxy& now = partition.proxies[partition.faceProxy[f]];
     const Proxy& then = partition.proxies[lead];
     const double fitNow = (n - partition.transformVector(partition.faceTransform[f], now.normal)).squaredNorm();

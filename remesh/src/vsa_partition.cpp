@@ -159,6 +159,7 @@ struct VsaPartitioner::Impl {
     int mirror;      // mirrorFace[symmetry][f], -1 without a plane
     int symmetry;    // faceSymmetry[f]
     int preferred;   // preferred[f]
+    int twin;  // the mirror face where it is f's mirror image (isMirrorImage, both ways), else -1
   };
   std::vector<FloodFace> floodFaces;
   // ... and changed by it: the patch slot p * numTransforms + t (-1 while free) and the slot of
@@ -287,7 +288,21 @@ struct VsaPartitioner::Impl {
     floodFaces.resize(n);
     for (std::size_t f = 0; f < n; ++f) {
       const int k = part.faceSymmetry[f];
-      floodFaces[f] = {neighbours[f], k >= 0 ? part.mirrorFace[k][f] : -1, k, preferred[f]};
+      floodFaces[f] = {neighbours[f], k >= 0 ? part.mirrorFace[k][f] : -1, k, preferred[f], -1};
+    }
+    for (std::size_t f = 0; f < n; ++f) {
+      const int k = part.faceSymmetry[f];
+      const int g = floodFaces[f].mirror;
+      if (k < 0 || g < 0 || g == static_cast<int>(f) || part.faceSymmetry[g] != k ||
+          part.mirrorFace[k][g] != static_cast<int>(f)) {
+        continue;
+      }
+      if (isMirrorImage(part.planes[k], faces.centroid[f], faces.normal[f], faces.centroid[g],
+                        faces.normal[g], faces.diagonal) &&
+          isMirrorImage(part.planes[k], faces.centroid[g], faces.normal[g], faces.centroid[f],
+                        faces.normal[f], faces.diagonal)) {
+        floodFaces[f].twin = g;
+      }
     }
     if (targetProxies >= kMaxQueueProxies)
       throw UsageError("at most " + std::to_string(kMaxQueueProxies - 1) + " proxies are supported");
@@ -346,9 +361,43 @@ struct VsaPartitioner::Impl {
         pushOnce(g, p, paired);
     };
 
-    // Phase 1: the seeds.
-    for (const Seed& s : seeds)
-      if (floodState[s.face].slot < 0) assign(s.face, s.proxy, s.transform);
+    // A face whose twin is free takes it along into the paired patch (when that patch is empty
+    // or the twin touches it), so that over a symmetric input the two floods cannot part ways
+    // where two proxies fit about equally: there the queue broke the equal errors of coplanar
+    // faces by index, and rounding, one way on each side (suzanne, run, 50 proxies, seed 15:
+    // 908 of 960 faces mirrored, symmetry error 1.1e-3; now 952, the rest without twins, and
+    // exact).
+    auto pairedSlotOfTwin = [&](int f, int p, int t) {
+      const FloodFace& face = floodFaces[f];
+      if (face.twin < 0 || floodState[face.twin].slot >= 0 || (t > 0 && t != face.symmetry + 1))
+        return -1;
+      return p * numT + (t == 0 ? face.symmetry + 1 : 0);
+    };
+    auto assignWithTwin = [&](int f, int p, int t) {
+      assign(f, p, t);
+      const int slot = pairedSlotOfTwin(f, p, t);
+      if (slot >= 0 && (patchSize[slot] == 0 || touchesPatch(floodFaces[f].twin, slot))) {
+        assign(floodFaces[f].twin, p, slot % numT);
+      }
+    };
+
+    // Phase 1: the seeds. A seed's twin seeds the paired patch in place of that patch's own seed
+    // when both lie in one component (a patch is one piece, in one component).
+    std::vector<int> seedOf(patchSize.size(), -1);
+    for (const Seed& s : seeds) seedOf[s.proxy * numT + s.transform] = s.face;
+    std::vector<char> seeded(patchSize.size(), 0);
+    for (const Seed& s : seeds) {
+      const int slot = s.proxy * numT + s.transform;
+      if (seeded[slot] || floodState[s.face].slot >= 0) continue;
+      assign(s.face, s.proxy, s.transform);
+      seeded[slot] = 1;
+      const int paired = pairedSlotOfTwin(s.face, s.proxy, s.transform);
+      if (paired < 0 || seeded[paired]) continue;
+      const int twin = floodFaces[s.face].twin;
+      if (seedOf[paired] >= 0 && component[seedOf[paired]] != component[twin]) continue;
+      assign(twin, s.proxy, paired % numT);
+      seeded[paired] = 1;
+    }
     // Phase 2: grow by increasing error; the fallback queue only when the main one is empty, the
     // last resort (a transform the face may not use) only when both are.
     while (!queue.empty() || !fallback.empty() || !lastResort.empty()) {
@@ -363,7 +412,7 @@ struct VsaPartitioner::Impl {
         floodState[face].lastPush = -1;
         continue;
       }
-      assign(face, proxy, t);
+      assignWithTwin(face, proxy, t);
     }
     // Phase 3: the labels.
     part.faceProxy.resize(n);

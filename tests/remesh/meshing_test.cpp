@@ -303,13 +303,12 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
 // Halves tessellated differently: where four or five patches meet at one vertex on one side, the
 // other side has two junctions a few edges apart, and neither pairs. Merging corresponding
 // clusters (MeshingOptions::anchorClusterLength) pairs every anchor and makes the output an exact
-// mirror image; without it these seeds keep 1.1e-4 ... 1.9e-4 of the diagonal (seeds 1 ... 60:
-// the four above 1e-4 without the clusters; seeds 2, 8 and 23, above it before the follower side
-// took the lead side's labels wherever the faces are mirror images, are now within it).
+// mirror image. Seeds 1 ... 60 with the flood's twins: 18 are not exact without the clusters,
+// these four and 29, 34, 44 above 1e-4 (1.0e-4 ... 3.2e-4); with them 60 of 60 are exact.
 TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
   if (underSanitizer())
     GTEST_SKIP() << "the 20,480-face planted cases are slow under the sanitizers";
-  for (std::uint64_t seed : {4u, 29u, 31u, 53u}) {
+  for (std::uint64_t seed : {11u, 51u, 54u, 55u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     const MirrorSymmetricShape shape(seed);
     const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
@@ -332,8 +331,8 @@ TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
 
 // The edge removal on planted inputs whose halves are tessellated differently (the fit off, so
 // the angles are the dual's): fewer faces and fewer needles (a smallest angle below 10 degrees),
-// mirrored collapses, and the output still an exact mirror image. Seeds 1, 2: 352 -> 340 and
-// 340 -> 332 faces, 14 -> 2 and 10 -> 6 needles, 3 and 2 mirrored pairs removed.
+// mirrored collapses, and the output still an exact mirror image. Seeds 1, 4: 354 -> 346 and
+// 352 -> 340 faces, 2 and 3 mirrored pairs removed.
 TEST(RemeshSurface, EdgeRemovalTakesNeedlesAndKeepsTheMirror) {
   const int levels = underSanitizer() ? 4 : 5;
   auto needles = [](const SurfaceMesh& output) {
@@ -351,7 +350,7 @@ TEST(RemeshSurface, EdgeRemovalTakesNeedlesAndKeepsTheMirror) {
     return count;
   };
   int afterFit = 0;
-  for (std::uint64_t seed : {1u, 2u}) {
+  for (std::uint64_t seed : {1u, 4u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     const MirrorSymmetricShape shape(seed);
     const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
@@ -412,11 +411,12 @@ TEST(RemeshSurface, SeamAHairOffThePlaneStaysExactlySymmetric) {
 // Halves tessellated differently, without the anchor clusters (which make both settings exact
 // here): the negative side taking the positive side's patch layout (MeshingOptions::mirrorLabels)
 // lets more follower patches copy their lead's triangles, so more of the output is an exact mirror
-// image and the symmetry error drops (measured with the vertex fit: 4.3e-4 -> 7.4e-5 and 4.0e-4 ->
-// 3.4e-4 of the diagonal; mirrored faces 80 % -> 97 % and 90.6 % -> 90.7 %).
+// image and the symmetry error drops (seeds 3, 12: 1.4e-4 -> 2.6e-17 and 1.8e-4 -> 2.7e-17 of the
+// diagonal; mirrored faces 96.6 % -> 100 % and 93.0 % -> 100 %). Over seeds 1 ... 60 the labels
+// lower the error on 33 and raise it on 20; 30 are not exact without them, 17 with them.
 TEST(RemeshSurface, MirroredLabelsMakeDifferentlyTessellatedHalvesMoreSymmetric) {
   const int levels = underSanitizer() ? 4 : 5;
-  for (std::uint64_t seed : {1u, 2u}) {
+  for (std::uint64_t seed : {3u, 12u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     const MirrorSymmetricShape shape(seed);
     const IndexedMesh input = jitteredHalfTessellated(shape, levels, 0.3, seed);
@@ -483,6 +483,35 @@ TEST(RemeshSurface, SpotStaysAMirrorImageThroughTheSelfIntersectionRepair) {
   EXPECT_LE(e.symmetryErrorResult[0], 1e-12);
   ASSERT_TRUE(e.symmetryErrorSelected[0].has_value());
   EXPECT_LE(e.symmetryErrorSelected[0]->max, 1e-12);
+}
+
+// Suzanne is an exact mirror image (after the repair drops the flap its fanned quads make on the
+// plane) with coplanar triangle pairs, whose equal errors the flood's queue breaks by index, one
+// way on each side; detection's sampled support leaves faces of both halves unsupported. Its
+// twins keep the two floods together: these seeds gave 1.8e-4 ... 1.1e-3 of the diagonal before
+// (seed 7 even with the flap gone, seed 15 with the support shared by mirror faces too).
+TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "suzanne.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  EXPECT_EQ(repaired.report.flapFaces, 2);
+  EXPECT_EQ(repaired.report.components, 3);
+  DetectOptions detect;
+  detect.maxPlanes = 1;
+  const std::vector<SymmetryPlane> planes =
+      detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  ASSERT_EQ(planes.size(), 1u);
+  ASSERT_FALSE(planes[0].faceSupport.empty());
+  for (std::uint64_t seed : {1u, 4u, 5u, 7u, 15u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    RemeshOptions options;
+    options.partition.proxies = 50;
+    options.partition.seed = seed;
+    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+    ASSERT_TRUE(r.meshing.valid);
+    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+    const IndexedMesh output = toIndexedMesh(r.mesh);
+    EXPECT_LE(symmetryError(output, planes[0].plane, 50000, 3), 1e-12);
+  }
 }
 
 TEST(RemeshSurface, PlainModeOnARealMesh) {

@@ -171,6 +171,25 @@ TEST(VsaPartition, SymmetricBlobUnderARigidMotion) {
   EXPECT_GE(c.mirroredProxyArea, 0.95) << c.mirroredFaceArea;
 }
 
+// Over an exact mirror image the partition is one too: every face is mirrored, for every seed, also
+// under a rigid motion. (A case where the flood without twins split it: the suzanne test in
+// meshing_test.cpp.)
+TEST(VsaPartition, ExactMirrorInputGivesAnExactMirrorPartitionForEverySeed) {
+  const test::RigidMotion motion = test::randomRigidMotion(8, 3.0, 1.7);
+  const SurfaceMesh mesh = toSurfaceMesh(test::transformed(test::symmetricBlob(4), motion));
+  const Plane plane = motion.apply(Plane(Vec3::UnitX(), 0.0));
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    PartitionOptions o = withProxies(40);
+    o.seed = seed;
+    const PartitionResult r = partitionSurface(mesh, {userPlane(plane)}, o);
+    expectValidPartition(r.partition, 0.002);
+    const MirrorConsistency c = mirrorConsistency(r.partition);
+    EXPECT_EQ(c.mirroredFaceArea, 1.0);
+    EXPECT_EQ(c.mirroredProxies, c.proxiesWithSeveralPatches);
+  }
+}
+
 TEST(VsaPartition, TorusWithAPlaneThroughFaces) {
   // The plane x = 0 turned by half a ring step runs through faces, which must be split.
   const SurfaceMesh mesh = toSurfaceMesh(test::torus(48, 24));

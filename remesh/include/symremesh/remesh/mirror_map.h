@@ -35,6 +35,17 @@ struct MirrorMaps {
 MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
                              const std::vector<Plane>& planes, const MirrorMapOptions& options = {});
 
+// Whether face g is face f's mirror image in `plane` where the input is symmetric at the face: g's
+// reflected centroid lies on f's plane within kMirrorImageOffset of the diagonal and g's reflected
+// unit normal is within kMirrorImageNormalDeviation (squared distance, about 6 degrees) of f's.
+// 97 ... 100 % of the faces of exactly mirrored meshes (face.obj, spot, the teapot, suzanne) pass;
+// 2.7 ... 3.7 % of the scans whose halves differ (Igea, Nefertiti, Max Planck), homer 11 %, the
+// cow 80 %.
+constexpr double kMirrorImageOffset = 1e-4;
+constexpr double kMirrorImageNormalDeviation = 0.01;
+bool isMirrorImage(const Plane& plane, const Vec3& centroidF, const Vec3& normalF,
+                   const Vec3& centroidG, const Vec3& normalG, double diagonal);
+
 // Mirror consistency of a partition with planes. A face f with transform 0 and symmetry k (or
 // with transform k+1) is mirrored when the face nearest to its reflection in plane k belongs to
 // the same proxy with the other of the two transforms {0, k+1}. A proxy is mirrored when it has
