@@ -53,22 +53,9 @@ std::vector<std::array<int, 3>> dropDuplicatesAndFlaps(const std::vector<std::ar
   };
   std::unordered_map<std::array<long long, 3>, Copies, CellHash> copies;
   copies.reserve(faces.size());
-  struct EdgeUse {
-    int count = 0;
-    std::array<int, 4> faces{};  // the first four faces on the edge
-  };
-  std::unordered_map<std::array<long long, 3>, EdgeUse, CellHash> edgeUse;  // key {lo, hi, 0}
-  edgeUse.reserve(2 * faces.size());
-  auto edgeKey = [](int a, int b) {
-    return std::array<long long, 3>{std::min(a, b), std::max(a, b), 0};
-  };
+  bool anyReversedPair = false;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const auto& t = faces[f];
-    for (int k = 0; k < 3; ++k) {
-      EdgeUse& e = edgeUse[edgeKey(t[k], t[(k + 1) % 3])];
-      if (e.count < 4) e.faces[e.count] = static_cast<int>(f);
-      ++e.count;
-    }
     Copies& c = copies[sortedKey(t)];
     if (c.first < 0) {
       c.first = static_cast<int>(f);
@@ -77,6 +64,27 @@ std::vector<std::array<int, 3>> dropDuplicatesAndFlaps(const std::vector<std::ar
     const auto& u = faces[c.first];
     const int k = static_cast<int>(std::find(u.begin(), u.end(), t[0]) - u.begin());
     (u[(k + 1) % 3] == t[1] ? c.same : c.reversed) += 1;
+    anyReversedPair = anyReversedPair || (c.same == 0 && c.reversed == 1);
+  }
+  // Edge uses (the first four faces of each edge), only when some face has a reversed copy.
+  struct EdgeUse {
+    int count = 0;
+    std::array<int, 4> faces{};
+  };
+  std::unordered_map<std::array<long long, 3>, EdgeUse, CellHash> edgeUse;  // key {lo, hi, 0}
+  auto edgeKey = [](int a, int b) {
+    return std::array<long long, 3>{std::min(a, b), std::max(a, b), 0};
+  };
+  if (anyReversedPair) {
+    edgeUse.reserve(2 * faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const auto& t = faces[f];
+      for (int k = 0; k < 3; ++k) {
+        EdgeUse& e = edgeUse[edgeKey(t[k], t[(k + 1) % 3])];
+        if (e.count < 4) e.faces[e.count] = static_cast<int>(f);
+        ++e.count;
+      }
+    }
   }
   auto isDuplicated = [&](const std::array<int, 3>& t) {
     const Copies& c = copies.at(sortedKey(t));

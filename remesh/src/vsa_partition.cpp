@@ -156,11 +156,12 @@ struct VsaPartitioner::Impl {
   // flood is bound by memory on large meshes): fixed after construction ...
   struct FloodFace {
     std::array<int, 3> neighbours;
-    int mirror;      // mirrorFace[symmetry][f], -1 without a plane
-    int symmetry;    // faceSymmetry[f]
-    int preferred;   // preferred[f]
-    int twin;  // the mirror face where it is f's mirror image (isMirrorImage, both ways), else -1
+    int mirror;              // mirrorFace[symmetry][f], -1 without a plane
+    int twin;                // the mirror face where it is f's mirror image (isMirrorImage), else -1
+    std::int16_t symmetry;   // faceSymmetry[f] (fewer than kMaxQueueTransforms planes)
+    std::int16_t preferred;  // preferred[f]; so the record stays 24 bytes
   };
+  static_assert(sizeof(FloodFace) == 24);
   std::vector<FloodFace> floodFaces;
   // ... and changed by it: the patch slot p * numTransforms + t (-1 while free) and the slot of
   // the last entry pushed for the face.
@@ -288,7 +289,8 @@ struct VsaPartitioner::Impl {
     floodFaces.resize(n);
     for (std::size_t f = 0; f < n; ++f) {
       const int k = part.faceSymmetry[f];
-      floodFaces[f] = {neighbours[f], k >= 0 ? part.mirrorFace[k][f] : -1, k, preferred[f], -1};
+      floodFaces[f] = {neighbours[f], k >= 0 ? part.mirrorFace[k][f] : -1, -1, static_cast<std::int16_t>(k),
+                       static_cast<std::int16_t>(preferred[f])};
     }
     for (std::size_t f = 0; f < n; ++f) {
       const int k = part.faceSymmetry[f];
