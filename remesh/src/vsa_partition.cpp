@@ -292,10 +292,11 @@ struct VsaPartitioner::Impl {
       floodFaces[f] = {neighbours[f], k >= 0 ? part.mirrorFace[k][f] : -1, -1, static_cast<std::int16_t>(k),
                        static_cast<std::int16_t>(preferred[f])};
     }
+    // Twins, once per pair (the test is symmetric).
     for (std::size_t f = 0; f < n; ++f) {
       const int k = part.faceSymmetry[f];
       const int g = floodFaces[f].mirror;
-      if (k < 0 || g < 0 || g == static_cast<int>(f) || part.faceSymmetry[g] != k ||
+      if (k < 0 || g <= static_cast<int>(f) || part.faceSymmetry[g] != k ||
           part.mirrorFace[k][g] != static_cast<int>(f)) {
         continue;
       }
@@ -304,6 +305,7 @@ struct VsaPartitioner::Impl {
           isMirrorImage(part.planes[k], faces.centroid[g], faces.normal[g], faces.centroid[f],
                         faces.normal[f], faces.diagonal)) {
         floodFaces[f].twin = g;
+        floodFaces[g].twin = static_cast<int>(f);
       }
     }
     if (targetProxies >= kMaxQueueProxies)
