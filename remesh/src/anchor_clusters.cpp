@@ -15,8 +15,13 @@ namespace {
 // tessellated differently at 50 proxies need 0.3 (seeds 1 ... 30 exact); at 0.03 of the diagonal
 // instead, the decimated Max Planck at 600 proxies (patches 0.033 of the diagonal) lost 8 % RMSD.
 // Not capped by the match distance: 5,120-face halves (edges 0.02 of the diagonal) then had 22
-// of seeds 1 ... 30 within 1e-4, now 27.
-constexpr double kPatchFraction = 0.4;
+// of seeds 1 ... 30 within 1e-4, then 27. 0.6 rather than 0.4: the teapot's halves split a
+// four-patch junction 0.041 of the diagonal apart, beyond 0.4 x its patch size (through run,
+// seeds 0 ... 23 at 50 proxies: 20 -> 24 exact; seeds 0 ... 11 at 100: 8 -> 12 within 1e-4,
+// 4 -> 9 exact; homer at 50, seeds 1, 2: 2.0e-4, 1.1e-4 -> exact), for 1.016x instead of 0.99x
+// CGAL 2K's RMSD on Max Planck at 600 (seeds 0 ... 2; 0.5 costs the same there) and 1.0001x
+// over the 66 outputs of the validity sweep.
+constexpr double kPatchFraction = 0.6;
 
 int findRoot(std::vector<int>& parent, int a) {
   while (parent[a] != a) a = parent[a] = parent[parent[a]];
