@@ -185,7 +185,7 @@ std::string RepairReport::summary() const {
   std::ostringstream s;
   s << "repair: " << inputFaces << " faces in, " << outputFaces << " out; welded " << weldedVertices
     << " vertices, dropped " << unreferencedVertices << " unused vertices, " << degenerateFaces
-    << " degenerate and " << duplicateFaces << " duplicate faces and " << flapFaces
+    << " degenerate, " << duplicateFaces << " duplicate and " << flapFaces
     << " flap faces, flipped " << reorientedFaces
     << " faces, split " << splitVertices << " non-manifold vertex copies; " << components
     << (components == 1 ? " component, " : " components, ") << borderEdges << " border edges";
