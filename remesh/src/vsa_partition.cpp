@@ -430,10 +430,25 @@ struct VsaPartitioner::Impl {
 
   // ---- seeds for the next flood: the lowest-error face of every patch ----
   // A mirror patch whose proxy's identity seed has its mirror face inside it is seeded there, so
-  // patches that are mirror images stay so.
+  // patches that are mirror images stay so. Two patches of a proxy that are not mirror images at
+  // all (fewer than half the faces of each have their mirror face in the other) are one proxy
+  // fitting two unrelated regions: where the surface is symmetric at the larger patch's seed (its
+  // mirror face is its mirror image, in the component of the smaller patch), the smaller patch
+  // restarts there. face.obj (halves sharing most vertices, not their triangles; planes given, 50
+  // proxies) kept a proxy of 22 faces on one side and 343 on the other, whose mirror images
+  // belonged to two other proxies: 1.5e-4 of the diagonal at seed 0, 2.4e-4 at seed 3, both exact
+  // now. Without the mirror-image condition the rule also fires on scans whose halves differ,
+  // where such proxies fit better: 1.024x RMSD over the shared meshes of the validity sweep.
   void computeSeeds(const FaceBuckets& buckets) {
     const int numT = numTransforms();
     std::vector<std::vector<Seed>> perProxy(numProxies());
+    // Whether the seed of a patch that is not its larger sibling's mirror image (`replaced`) moves
+    // to face `to`, the mirror face in plane k of the sibling's seed.
+    auto restartsAt = [&](int seed, int replaced, int to, int k) {
+      return part.faceSymmetry[to] == k && component[to] == component[replaced] &&
+             isMirrorImage(part.planes[k], faces.centroid[to], faces.normal[to],
+                           faces.centroid[seed], faces.normal[seed], faces.diagonal);
+    };
     parallelFor(
         perProxy.size(),
         [&](std::size_t i) {
@@ -451,7 +466,27 @@ struct VsaPartitioner::Impl {
           for (int t = 1; t < numT && bestFace[0] >= 0; ++t) {
             if (bestFace[t] < 0) continue;
             const int g = part.mirrorFace[t - 1][bestFace[0]];
-            if (part.faceProxy[g] == p && part.faceTransform[g] == t) bestFace[t] = g;
+            if (part.faceProxy[g] == p && part.faceTransform[g] == t) {
+              bestFace[t] = g;
+              continue;
+            }
+            std::array<int, 2> size{0, 0}, mirrored{0, 0};  // of patches (p, 0) and (p, t)
+            for (const int* f = buckets.begin(p); f != buckets.end(p); ++f) {
+              const int tf = part.faceTransform[*f];
+              if (tf != 0 && tf != t) continue;
+              const int side = tf == 0 ? 0 : 1;
+              const int m = part.mirrorFace[t - 1][*f];
+              ++size[side];
+              mirrored[side] +=
+                  part.faceProxy[m] == p && part.faceTransform[m] == (side == 0 ? t : 0);
+            }
+            if (2 * mirrored[0] >= size[0] || 2 * mirrored[1] >= size[1]) continue;
+            if (size[1] <= size[0]) {
+              if (restartsAt(bestFace[0], bestFace[t], g, t - 1)) bestFace[t] = g;
+            } else if (numT == 2) {
+              const int h = part.mirrorFace[0][bestFace[1]];
+              if (restartsAt(bestFace[1], bestFace[0], h, 0)) bestFace[0] = h;
+            }
           }
           for (int t = 0; t < numT; ++t)
             if (bestFace[t] >= 0) perProxy[p].push_back({bestFace[t], p, t});

@@ -514,6 +514,32 @@ TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
   }
 }
 
+// face.obj's halves share most vertex positions but not their triangles: only about 78 % of its
+// faces have a twin. With the plane given (support computed from the mesh, as `remesh --planes`
+// does) a seed without a twin left its proxy's mirror patch to a seed of its own elsewhere, and
+// the proxy kept two patches that were not mirror images: these seeds gave 1.5e-4 and 2.4e-4 of
+// the diagonal, with 2 and 4 anchors unpaired. The seed's mirror face now seeds that patch.
+TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "face.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  DetectOptions detect;
+  detect.maxPlanes = 1;
+  std::vector<SymmetryPlane> planes = detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  ASSERT_EQ(planes.size(), 1u);
+  planes[0].faceSupport.clear();  // as read from a planes file
+  for (std::uint64_t seed : {0u, 3u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    RemeshOptions options;
+    options.partition.proxies = 50;
+    options.partition.seed = seed;
+    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+    ASSERT_TRUE(r.meshing.valid);
+    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+    const IndexedMesh output = toIndexedMesh(r.mesh);
+    EXPECT_LE(symmetryError(output, planes[0].plane, 50000, 3), 1e-12);
+  }
+}
+
 TEST(RemeshSurface, PlainModeOnARealMesh) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "bunny-small.off");
   const RepairResult repaired = repairMesh(readMeshFile(path));
