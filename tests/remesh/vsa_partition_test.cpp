@@ -114,6 +114,33 @@ TEST(VsaPartition, TeleportationKeepsAValidPartition) {
   SUCCEED() << teleported << " teleports";
 }
 
+// Teleportation is a function of the state: where the iterations come back to a state they
+// teleported from, partitionSurface stops instead of going round the cycle again, with the same
+// result as running every iteration (here 17 and 19 of 30 iterations).
+TEST(VsaPartition, StopsWhereTeleportationGoesRoundACycle) {
+  const SurfaceMesh mesh = toSurfaceMesh(test::torus(24, 12));
+  const std::vector<SymmetryPlane> planes{userPlane(Plane(Vec3::UnitX(), 0.0))};
+  for (std::uint64_t seed : {2u, 3u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    PartitionOptions o = withProxies(16);
+    o.seed = seed;
+    const PartitionResult r = partitionSurface(mesh, planes, o);
+    VsaPartitioner vsa(mesh, planes, o);
+    vsa.initialize();
+    int iterations = 0;
+    for (int i = 0; i < o.iterations; ++i) {
+      vsa.iterate();
+      ++iterations;
+      if (vsa.converged() && !(i + 1 < o.iterations && vsa.teleport())) break;
+    }
+    vsa.restoreBest();
+    EXPECT_LT(r.iterations, iterations);
+    EXPECT_EQ(r.partition.energy, vsa.energy());
+    EXPECT_EQ(r.partition.faceProxy, vsa.partition().faceProxy);
+    EXPECT_EQ(r.partition.faceTransform, vsa.partition().faceTransform);
+  }
+}
+
 TEST(VsaPartition, MoreProxiesThanFacesAreClampedWithAWarning) {
   const SurfaceMesh mesh = toSurfaceMesh(test::icosphere(0));
   const PartitionResult r = partitionSurface(mesh, {}, withProxies(50));
