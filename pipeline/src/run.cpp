@@ -262,6 +262,7 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                          {"edge_removal_undone", m.edgeRemovalUndone},
                          {"repairs_added_points", m.repairsAddedPoints},
                          {"repairs_retriangulated", m.repairsRetriangulated},
+                         {"repairs_full_fallbacks", m.fullFallbacks},
                          {"repair_rounds", m.repairRounds},
                          {"fit",
                           {{"steps", m.fit.steps},

@@ -26,7 +26,9 @@
 namespace symremesh {
 namespace {
 
-constexpr int kFallbackLevel = 6;  // repairs of one patch before it falls back to all its vertices
+constexpr int kFallbackLevel = 6;  // repairs of one patch before it falls back to its vertices
+constexpr std::size_t kFallbackPoints =
+    32;  // new points of a patch's first fallback (x 4 each next)
 
 std::uint64_t edgeKey(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
@@ -415,6 +417,7 @@ constexpr double kRevertedPairOffset = 1e-4;
 int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const ValidityCheck& check,
                     ChordSet& chords, MeshPoints& points, RepairState& state) {
   if (state.level.empty()) state.level.assign(mesh.patches.size(), 0);
+  if (state.full.empty()) state.full.assign(mesh.patches.size(), 0);
   const int before = points.size();
   std::vector<char> badPatch(mesh.patches.size(), 0), badPoint(points.size(), 0);
   for (int p : check.badPatches) badPatch[p] = 1;
@@ -573,19 +576,29 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     if (!badPatch[patch] || moved[patch]) continue;
     const int level = ++state.level[patch];
     state.retriangulated += 1;
-    if (level > kFallbackLevel + 1) {
+    if (state.full[patch]) {
       // Phase 4: geometry still broken with every vertex a point: back to the input positions.
       for (int p : check.badPoints) revertToVertex(p);
       continue;
     }
     if (level > kFallbackLevel) {
-      // Phase 3: fall back to every vertex of the patch (its original triangles).
-      state.fullFallbacks += 1;
-      for (int v : flooded[patch]) addInterior(patch, v);
+      // Phase 3: fall back to more and more of the patch's vertices: every s-th of its free
+      // vertices and chord vertices, for kFallbackPoints x 4^j new points at the j-th fallback,
+      // up to all of them (its input triangles). A defect the local points did not mend can
+      // need far fewer than all: face.obj at 2 proxies with 3 planes jumped from 283 points to
+      // 16,612 (32,424 output faces).
+      const std::size_t target = kFallbackPoints << (2 * std::min(level - kFallbackLevel - 1, 20));
+      const std::size_t free = flooded[patch].size();
+      const std::size_t stride = std::max<std::size_t>(1, (free + target - 1) / target);
+      if (stride == 1) {
+        state.full[patch] = 1;
+        state.fullFallbacks += 1;
+      }
+      for (std::size_t i = 0; i < free; i += stride) addInterior(patch, flooded[patch][i]);
       for (int c : chordsOf[patch]) {
-        for (int i = 1; i + 1 < static_cast<int>(chords.chords[c].path.size()); ++i) {
-          insertChordPoint(mesh, chords, points, c, i);
-        }
+        const int length = static_cast<int>(chords.chords[c].path.size());
+        const int step = static_cast<int>(std::min<std::size_t>(stride, length));
+        for (int i = step; i + 1 < length; i += step) insertChordPoint(mesh, chords, points, c, i);
       }
       continue;
     }

@@ -540,6 +540,26 @@ TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
   }
 }
 
+// face.obj at 2 proxies with its 3 detected planes: each proxy has 4 patches, and a defect at a
+// border that the local points do not mend sent a patch of ~16,000 vertices to all of them
+// (32,424 output faces from 51,712). The fallback now grows by 32 x 4^j points per round: 1,668.
+TEST(RemeshSurface, AFewProxiesOverSeveralPlanesStaySimplified) {
+  if (underSanitizer())
+    GTEST_SKIP() << "face.obj's detection and repair are slow under the sanitizers";
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "face.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  const std::vector<SymmetryPlane> planes =
+      detectSymmetries(toIndexedMesh(repaired.mesh), DetectOptions{}).planes;
+  ASSERT_GE(planes.size(), 2u);
+  RemeshOptions options;
+  options.partition.proxies = 2;
+  const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+  EXPECT_TRUE(r.meshing.valid);
+  EXPECT_FALSE(r.meshing.fellBackToInput);
+  EXPECT_LT(r.mesh.number_of_faces(), 4000u);
+  expectValidOutput(toIndexedMesh(repaired.mesh), r.mesh);
+}
+
 TEST(RemeshSurface, PlainModeOnARealMesh) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "bunny-small.off");
   const RepairResult repaired = repairMesh(readMeshFile(path));

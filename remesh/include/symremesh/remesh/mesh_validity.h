@@ -71,6 +71,7 @@ bool selfIntersects(const SurfaceMesh& mesh);
 // Per-patch repair state: how often each patch broke.
 struct RepairState {
   std::vector<int> level;        // per patch
+  std::vector<char> full;        // per patch: every vertex of it is a point (its input triangles)
   int addedPoints = 0;
   int retriangulated = 0;        // patch repairs performed
   int fullFallbacks = 0;         // patches replaced by all their vertices
