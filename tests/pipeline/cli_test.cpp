@@ -261,6 +261,9 @@ TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
     const auto report = nlohmann::json::parse(slurp(path("soup.json")));
     EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
     EXPECT_FALSE(report["meshing"]["fell_back_to_input"].get<bool>());
+    // Patches that fell back to all their vertices are among those re-triangulated.
+    EXPECT_LE(report["meshing"]["repairs_full_fallbacks"].get<int>(),
+              report["meshing"]["repairs_retriangulated"].get<int>());
     EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
     EXPECT_LT(report["evaluate"]["result"]["faces"].get<int>(), report["evaluate"]["original"]["faces"].get<int>());
   }
