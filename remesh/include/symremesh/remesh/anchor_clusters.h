@@ -16,7 +16,7 @@ namespace symremesh {
 
 // Merges the corresponding clusters of the unpaired anchors of `points` (all anchors, before the
 // chords are matched): chords whose ends lie at most `clusterLength` x the mean edge length apart
-// (and at most 0.4 x the mean patch size), and whose arc is at most twice that, join a cluster;
+// (and at most 0.6 x the mean patch size), and whose arc is at most twice that, join a cluster;
 // clusters correspond within `matchDistance` x the diagonal of the reflected centroid. Point
 // indices are compacted. Returns the number of anchors merged into another.
 int mergeAnchorClusters(const PatchMesh& mesh, const ChordSet& chords, MeshPoints& points,
