@@ -485,6 +485,22 @@ TEST(RemeshSurface, SpotStaysAMirrorImageThroughTheSelfIntersectionRepair) {
   EXPECT_LE(e.symmetryErrorSelected[0]->max, 1e-12);
 }
 
+// At 50 proxies and each seed: a valid output, every anchor paired, an exact mirror image in the
+// first plane.
+void expectExactMirrorAt50Proxies(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
+                                  std::initializer_list<std::uint64_t> seeds) {
+  for (std::uint64_t seed : seeds) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    RemeshOptions options;
+    options.partition.proxies = 50;
+    options.partition.seed = seed;
+    const RemeshResult r = remeshSurface(mesh, planes, options);
+    ASSERT_TRUE(r.meshing.valid);
+    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+    EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), planes[0].plane, 50000, 3), 1e-12);
+  }
+}
+
 // Suzanne is an exact mirror image (after the repair drops the flap its fanned quads make on the
 // plane) with coplanar triangle pairs, whose equal errors the flood's queue breaks by index, one
 // way on each side; detection's sampled support leaves faces of both halves unsupported. Its
@@ -501,24 +517,15 @@ TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
       detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
   ASSERT_EQ(planes.size(), 1u);
   ASSERT_FALSE(planes[0].faceSupport.empty());
-  for (std::uint64_t seed : {1u, 4u, 5u, 7u, 15u}) {
-    SCOPED_TRACE(testing::Message() << "seed " << seed);
-    RemeshOptions options;
-    options.partition.proxies = 50;
-    options.partition.seed = seed;
-    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
-    ASSERT_TRUE(r.meshing.valid);
-    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
-    const IndexedMesh output = toIndexedMesh(r.mesh);
-    EXPECT_LE(symmetryError(output, planes[0].plane, 50000, 3), 1e-12);
-  }
+  expectExactMirrorAt50Proxies(repaired.mesh, planes, {1, 4, 5, 7, 15});
 }
 
 // face.obj's halves share most vertex positions but not their triangles: only about 78 % of its
 // faces have a twin. With the plane given (support computed from the mesh, as `remesh --planes`
 // does) a seed without a twin left its proxy's mirror patch to a seed of its own elsewhere, and
 // the proxy kept two patches that were not mirror images: these seeds gave 1.5e-4 and 2.4e-4 of
-// the diagonal, with 2 and 4 anchors unpaired. The seed's mirror face now seeds that patch.
+// the diagonal, with 2 and 4 anchors unpaired. The smaller patch now restarts at the mirror face
+// of the larger one's seed.
 TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "face.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
@@ -527,17 +534,7 @@ TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
   std::vector<SymmetryPlane> planes = detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
   ASSERT_EQ(planes.size(), 1u);
   planes[0].faceSupport.clear();  // as read from a planes file
-  for (std::uint64_t seed : {0u, 3u}) {
-    SCOPED_TRACE(testing::Message() << "seed " << seed);
-    RemeshOptions options;
-    options.partition.proxies = 50;
-    options.partition.seed = seed;
-    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
-    ASSERT_TRUE(r.meshing.valid);
-    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
-    const IndexedMesh output = toIndexedMesh(r.mesh);
-    EXPECT_LE(symmetryError(output, planes[0].plane, 50000, 3), 1e-12);
-  }
+  expectExactMirrorAt50Proxies(repaired.mesh, planes, {0, 3});
 }
 
 // face.obj at 2 proxies with its 3 detected planes: each proxy has 4 patches, and a defect at a
