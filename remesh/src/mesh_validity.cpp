@@ -27,8 +27,8 @@ namespace symremesh {
 namespace {
 
 constexpr int kFallbackLevel = 6;  // repairs of one patch before it falls back to its vertices
-constexpr std::size_t kFallbackPoints =
-    32;  // new points of a patch's first fallback (x 4 each next)
+// New points of a patch's first fallback (4 times as many at each next one).
+constexpr std::size_t kFallbackPoints = 32;
 
 std::uint64_t edgeKey(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
