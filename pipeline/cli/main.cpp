@@ -72,6 +72,13 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
                   "bbox diagonal of the surface (given: for every plane, detected ones too)")
       ->check(CLI::Range(1e-6, 1.0))->capture_default_str()
       ->each([&p](const std::string&) { p.supportFromPlanes = false; });
+  cmd->add_option(
+         "--mirror-tolerance", p.mirror.tolerance,
+         "where components are their own (or each other's) mirror image in a plane within this x "
+         "the bbox diagonal but triangulated differently, one side's reflection replaces the "
+         "other before the partition (0 = never)")
+      ->check(CLI::Range(0.0, 0.0999))
+      ->capture_default_str();
   MeshingOptions& m = o.remeshOptions.meshing;
   cmd->add_option("--chord-error", m.chordError,
                   "secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")

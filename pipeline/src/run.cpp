@@ -231,8 +231,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
       patchCounts.push_back(static_cast<int>(s.size()));
       symmetric += s.size() > 1;
     }
-    report["remesh"] = {{"proxies_requested", o.target == TargetKind::kProxies ? o.remeshOptions.partition.proxies
-                                                                           : report["target"]["proxies"].get<int>()},
+    report["remesh"] = {{"proxies_requested", o.target == TargetKind::kProxies
+                                                  ? o.remeshOptions.partition.proxies
+                                                  : report["target"]["proxies"].get<int>()},
                         {"proxies", proxies},
                         {"symmetric_proxies", symmetric},
                         {"patches_per_proxy", patchCounts},
@@ -242,6 +243,14 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                         {"alpha", o.remeshOptions.partition.alpha},
                         {"support_distance", o.remeshOptions.partition.supportDistance},
                         {"support_from_planes", o.remeshOptions.partition.supportFromPlanes},
+                        {"mirror",
+                         {{"tolerance", o.remeshOptions.partition.mirror.tolerance},
+                          {"plane", remeshed.partition.mirror.plane},
+                          {"components", remeshed.partition.mirror.components},
+                          {"area", remeshed.partition.mirror.area},
+                          {"twinned", remeshed.partition.mirror.twinned},
+                          {"total_components", remeshed.partition.mirror.totalComponents},
+                          {"rejected", remeshed.partition.mirror.rejected}}},
                         {"warnings", warnings},
                         {"timings", toJson(remeshed.timings)}};
     const MeshingReport& m = remeshed.meshing;

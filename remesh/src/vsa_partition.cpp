@@ -47,6 +47,7 @@ void PartitionOptions::validate() const {
   if (!(minSupport >= 0.0 && minSupport <= 1.0))
     throw UsageError("the minimum plane support must be in [0, 1]");
   MirrorMapOptions{supportDistance, supportAngle}.validate();
+  mirror.validate();
 }
 
 namespace {
@@ -151,6 +152,8 @@ struct VsaPartitioner::Impl {
   State best;
   std::vector<std::string> warnings;
   std::vector<StageTiming> timings;
+  MirrorSummary mirror;               // what mirrorHalves did
+  std::vector<char> mirroredFace;     // per face: of a mirrored component (empty if none)
   Queue queue, fallback, lastResort;  // the flood's queues (members only to keep their memory)
   // What the flood reads of a face, packed so one visit touches one or two cache lines (the
   // flood is bound by memory on large meshes): fixed after construction ...
@@ -186,23 +189,10 @@ struct VsaPartitioner::Impl {
     part.energy = s.energy;
   }
 
-  // ---- construction: split, geometry, adjacency, components, mirror maps, supports ----
-  Impl(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& symmetryPlanes,
-       const PartitionOptions& opts)
-      : options(opts) {
-    options.validate();
-    for (const SymmetryPlane& s : symmetryPlanes) part.planes.push_back(s.plane);
-
-    // Phase 1: split the faces the planes cross.
-    auto start = std::chrono::steady_clock::now();
-    part.split = splitFacesAtPlanes(mesh, part.planes);
-    faces = computeFaceGeometry(part.split.mesh);
-    metric = std::make_unique<VsaMetric>(faces, part.planes, options.alpha);
-    timings.push_back({"split faces", secondsSince(start)});
-
-    // Phase 2: face adjacency and connected components.
+  // Face adjacency and connected components of part.split.mesh.
+  void buildAdjacency() {
     const SurfaceMesh& m = part.split.mesh;
-    const std::size_t n = numFaces();
+    const std::size_t n = m.number_of_faces();
     neighbours.assign(n, {-1, -1, -1});
     for (auto f : m.faces()) {
       int k = 0;
@@ -212,6 +202,7 @@ struct VsaPartitioner::Impl {
       }
     }
     component.assign(n, -1);
+    numComponents = 0;
     for (std::size_t s = 0; s < n; ++s) {
       if (component[s] >= 0) continue;
       std::vector<int> stack{static_cast<int>(s)};
@@ -227,11 +218,55 @@ struct VsaPartitioner::Impl {
       }
       ++numComponents;
     }
+  }
 
-    // Phase 3: mirror maps and per-face supports (given per input face, or computed).
+  // ---- construction: split, geometry, adjacency, components, mirror maps, supports ----
+  Impl(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& symmetryPlanes,
+       const PartitionOptions& opts)
+      : options(opts) {
+    options.validate();
+    for (const SymmetryPlane& s : symmetryPlanes) part.planes.push_back(s.plane);
+
+    // Phase 1: split the faces the planes cross; adjacency, components and mirror maps.
+    auto start = std::chrono::steady_clock::now();
+    part.split = splitFacesAtPlanes(mesh, part.planes);
+    faces = computeFaceGeometry(part.split.mesh);
+    buildAdjacency();
+    timings.push_back({"split faces", secondsSince(start)});
     start = std::chrono::steady_clock::now();
-    const MirrorMaps maps = computeMirrorMaps(
-        m, faces, part.planes, MirrorMapOptions{options.supportDistance, options.supportAngle});
+    const MirrorMapOptions mapOptions{options.supportDistance, options.supportAngle};
+    MirrorMaps maps = computeMirrorMaps(part.split.mesh, faces, part.planes, mapOptions);
+    timings.push_back({"mirror maps", secondsSince(start)});
+
+    // Phase 2: where components are their own (or each other's) mirror images within the
+    // tolerance, one side replaces the other (its faces keep their input faces, its vertices
+    // their plane marks; a second split cuts the reflected faces at the other planes), and all
+    // of the above is the mirrored mesh's.
+    if (options.mirror.tolerance > 0.0 && !part.planes.empty()) {
+      start = std::chrono::steady_clock::now();
+      MirroredHalves mirrored =
+          mirrorHalves(part.split, part.planes, maps, component, numComponents, options.mirror);
+      mirror = {mirrored.plane,   mirrored.components,      mirrored.area,
+                mirrored.twinned, mirrored.totalComponents, mirrored.rejected};
+      if (mirrored.plane >= 0) {
+        SplitMesh again = splitFacesAtPlanes(mirrored.split.mesh, part.planes);
+        for (int& f : again.originalFace) {
+          mirroredFace.push_back(mirrored.mirroredFace[f]);
+          f = mirrored.split.originalFace[f];
+        }
+        for (std::size_t v = 0; v < mirrored.split.vertexOnPlane.size(); ++v)
+          if (again.vertexOnPlane[v] < 0) again.vertexOnPlane[v] = mirrored.split.vertexOnPlane[v];
+        part.split = std::move(again);
+        faces = computeFaceGeometry(part.split.mesh);
+        buildAdjacency();
+        maps = computeMirrorMaps(part.split.mesh, faces, part.planes, mapOptions);
+      }
+      timings.push_back({"mirror halves", secondsSince(start)});
+    }
+    metric = std::make_unique<VsaMetric>(faces, part.planes, options.alpha);
+    const std::size_t n = numFaces();
+
+    // Phase 3: per-face supports (given per input face, or computed).
     part.mirrorFace = maps.face;
     const std::size_t inputFaces = mesh.number_of_faces();
     std::vector<std::vector<float>> support = maps.support;
@@ -245,7 +280,11 @@ struct VsaPartitioner::Impl {
                            std::to_string(inputFaces) + " faces; computed from the mesh instead");
         continue;
       }
-      for (std::size_t f = 0; f < n; ++f) support[k][f] = given[part.split.originalFace[f]];
+      // The faces of mirrored components keep the mesh's own support: each has its exact mirror
+      // image (a sampled support would leave some of them unsupported).
+      const bool mirroredPlane = static_cast<int>(k) == mirror.plane;
+      for (std::size_t f = 0; f < n; ++f)
+        if (!(mirroredPlane && mirroredFace[f])) support[k][f] = given[part.split.originalFace[f]];
       // The given support is sampled, so a face and its mirror image can land on either side of
       // minSupport; a pair of faces that are each other's mirror face shares the mean.
       for (std::size_t f = 0; f < n; ++f) {
@@ -256,7 +295,6 @@ struct VsaPartitioner::Impl {
         }
       }
     }
-    timings.push_back({"mirror maps", secondsSince(start)});
 
     // Phase 4: each face's strongest plane and preferred transform.
     part.faceSymmetry.assign(n, -1);
@@ -776,6 +814,9 @@ int VsaPartitioner::numProxies() const { return impl_->numProxies(); }
 const Partition& VsaPartitioner::partition() const { return impl_->part; }
 const std::vector<std::string>& VsaPartitioner::warnings() const { return impl_->warnings; }
 const std::vector<StageTiming>& VsaPartitioner::timings() const { return impl_->timings; }
+const MirrorSummary& VsaPartitioner::mirror() const {
+  return impl_->mirror;
+}
 
 PartitionResult partitionSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
                                  const PartitionOptions& options, const ProgressCallback& progress) {
@@ -817,6 +858,7 @@ PartitionResult partitionSurface(const SurfaceMesh& mesh, const std::vector<Symm
   result.timings = vsa.timings();
   result.timings.push_back({"lloyd", secondsSince(start)});
   result.warnings = vsa.warnings();
+  result.mirror = vsa.mirror();
   result.partition = vsa.partition();
   return result;
 }

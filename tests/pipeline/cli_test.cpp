@@ -1,5 +1,6 @@
 // The `symremesh` executable as a user meets it: exit codes, one-line messages, nothing written on
 // failure, existing files never clobbered, and a real end-to-end run with its report.
+#include "symmetry_shapes.h"
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
@@ -376,4 +377,37 @@ TEST_F(Cli, RenderAndHeatmapWritePicturesWeCanReadBack) {
   ASSERT_EQ(run("evaluate " + path("m.ply") + " " + path("r.ply") + " --plane 1,0,0,0 --samples 1000 --heatmap " +
                 path("heat.ply")).code, 0);
   EXPECT_NE(slurp(path("heat.ply")).find("property float deviation"), std::string::npos);
+}
+
+// --mirror-tolerance reaches the partition and the report: a box whose two sides are triangulated
+// apart has one side mirrored onto the other by default, and kept as it is with 0.
+TEST_F(Cli, MirrorToleranceReachesThePartitionAndTheReport) {
+  const symremesh::IndexedMesh box = symremesh::test::boxWithSidesTriangulatedApart(6);
+  std::ostringstream obj;
+  obj.precision(17);
+  for (const auto& p : box.positions) obj << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (const auto& t : box.triangles)
+    obj << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  write("box.obj", obj.str());
+  auto mirror = [&](const std::string& extra) {
+    const Outcome o =
+        run("--quiet remesh " + path("box.obj") + " -o " + path("box-out.obj") +
+            " --force --proxies 12 --plane 1,0,0,0 --report " + path("box.json") + extra);
+    EXPECT_EQ(o.code, 0) << o.err;
+    return nlohmann::json::parse(slurp(path("box.json")))["remesh"]["mirror"];
+  };
+  const auto on = mirror(""), off = mirror(" --mirror-tolerance 0");
+  EXPECT_EQ(on["tolerance"].get<double>(), 1e-4);
+  EXPECT_EQ(on["plane"].get<int>(), 0);
+  EXPECT_EQ(on["components"][0].get<int>(), 1);
+  EXPECT_EQ(on["total_components"].get<int>(), 1);
+  EXPECT_NEAR(on["area"][0].get<double>(), 1.0, 1e-9);
+  EXPECT_LT(on["twinned"][0].get<double>(), 0.01);
+  EXPECT_EQ(on["rejected"].get<std::string>(), "");
+  EXPECT_EQ(off["plane"].get<int>(), -1);
+  EXPECT_EQ(
+      run("remesh " + path("box.obj") + " -o " + path("o.ply") + " --mirror-tolerance 0.5").code,
+      2);
+  EXPECT_EQ(
+      run("remesh " + path("box.obj") + " -o " + path("o.ply") + " --mirror-tolerance -1").code, 2);
 }

@@ -38,17 +38,20 @@ MeshingResult meshOf(const Partition& partition, const MeshingOptions& options =
 
 // A planted input remeshed with its plane at 50 proxies (30 Lloyd iterations, 5 under the
 // sanitizers), checked valid; the result and its symmetry error (50,000 samples) and fraction of
-// faces that are mirror images to 1e-6 of the diagonal.
+// faces that are mirror images to 1e-6 of the diagonal. Without mirroring by default: these tests
+// are about meshing the planted halves themselves, not a mirrored copy of one of them.
 struct PlantedRemesh {
   RemeshResult result;
   double symmetryError = 0.0;
   double mirroredFaces = 0.0;
 };
-PlantedRemesh remeshPlanted(const IndexedMesh& input, const Plane& plane, const MeshingOptions& meshing = {}) {
+PlantedRemesh remeshPlanted(const IndexedMesh& input, const Plane& plane,
+                            const MeshingOptions& meshing = {}, double mirrorTolerance = 0.0) {
   SymmetryPlane symmetry;
   symmetry.plane = plane;
   RemeshOptions options;
   options.partition.proxies = 50;
+  options.partition.mirror.tolerance = mirrorTolerance;
   options.partition.iterations = underSanitizer() ? 5 : 30;
   options.meshing = meshing;
   PlantedRemesh out;
@@ -300,6 +303,26 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
   }
 }
 
+// A box whose flat faces are triangulated along one diagonal on the x > 0 side and along the
+// other on the x < 0 side (a CAD model tessellated after modelling): the same surface on both
+// sides, but no quad's triangles have mirror images. Mirroring one side onto the other first (the
+// default) makes every face pair. Without it (seeds 1 ... 6 at 4, 6 and 10 quads per unit) the
+// twins and clusters made 17 of 18 outputs exact anyway, but seed 2 at 6 per unit gave 1.1e-4 of
+// the diagonal with 81 % of the faces mirrored; with it all 18 are exact.
+TEST(RemeshSurface, BoxWithSidesTriangulatedApartComesOutAnExactMirrorImage) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
+    const IndexedMesh input = transformed(boxWithSidesTriangulatedApart(6), motion);
+    const Plane plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
+    const PlantedRemesh r = remeshPlanted(input, plane, {}, MirrorHalvesOptions{}.tolerance);
+    EXPECT_EQ(r.result.partition.mirror.plane, 0);
+    EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);
+    EXPECT_EQ(r.mirroredFaces, 1.0);
+    EXPECT_LE(r.symmetryError, 1e-12);
+  }
+}
+
 // Halves tessellated differently: where four or five patches meet at one vertex on one side, the
 // other side has two junctions a few edges apart, and neither pairs. Merging corresponding
 // clusters (MeshingOptions::anchorClusterLength) pairs every anchor and makes the output an exact
@@ -494,6 +517,7 @@ void expectExactMirrorAt50Proxies(const SurfaceMesh& mesh, const std::vector<Sym
     RemeshOptions options;
     options.partition.proxies = 50;
     options.partition.seed = seed;
+    options.partition.mirror.tolerance = 0.0;  // the twins of the mesh itself, not a mirrored copy
     const RemeshResult r = remeshSurface(mesh, planes, options);
     ASSERT_TRUE(r.meshing.valid);
     EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
@@ -535,6 +559,33 @@ TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
   ASSERT_EQ(planes.size(), 1u);
   planes[0].faceSupport.clear();  // as read from a planes file
   expectExactMirrorAt50Proxies(repaired.mesh, planes, {0, 3});
+}
+
+// A ShapeNet soup (one component once repaired) that is its own mirror image within 5.4e-6 of
+// the diagonal but triangulated differently on the two sides: only 71 % of its faces have a twin
+// and, meshed as it is, 63 of 99 anchors paired and the symmetry error was 1.5e-3 of the diagonal
+// (seed 0). Its finer side mirrored onto the other, every face pairs: exact.
+TEST(RemeshSurface, SoupTriangulatedApartOnItsTwoSidesComesOutAnExactMirrorImage) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "shapenet/cadd6125bf30f513e10a48f2bbb9bef4.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  DetectOptions detect;
+  detect.maxPlanes = 1;
+  const std::vector<SymmetryPlane> planes =
+      detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  ASSERT_EQ(planes.size(), 1u);
+  for (std::uint64_t seed : {0u, 1u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    RemeshOptions options;
+    options.partition.proxies = 50;
+    options.partition.seed = seed;
+    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+    EXPECT_EQ(r.partition.mirror.plane, 0);
+    EXPECT_EQ(r.partition.mirror.components[0], 1);
+    ASSERT_TRUE(r.meshing.valid);
+    expectValidOutput(toIndexedMesh(repaired.mesh), r.mesh);
+    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+    EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), planes[0].plane, 50000, 3), 1e-12);
+  }
 }
 
 // face.obj at 2 proxies with its 3 detected planes: each proxy has 4 patches, and a defect at a

@@ -124,6 +124,9 @@ TEST(VsaPartition, StopsWhereTeleportationGoesRoundACycle) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     PartitionOptions o = withProxies(16);
     o.seed = seed;
+    // The torus's quads are split along one diagonal throughout, so its two sides are mirror
+    // images triangulated apart: mirroring would change the mesh whose cycles these seeds hit.
+    o.mirror.tolerance = 0.0;
     const PartitionResult r = partitionSurface(mesh, planes, o);
     VsaPartitioner vsa(mesh, planes, o);
     vsa.initialize();

@@ -2,7 +2,9 @@
 
 #include "shapes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 
 namespace symremesh::test {
@@ -54,6 +56,94 @@ IndexedMesh jitteredHalfTessellated(const MirrorSymmetricShape& shape, int level
       if (moved.x() > 1e-9) u = moved;
     }
     p = shape.point(u);
+  }
+  return m;
+}
+
+IndexedMesh facetedHalvesTriangulatedApart(const MirrorSymmetricShape& shape, int levels) {
+  const IndexedMesh coarse = mirrorTessellated(shape, levels);
+  IndexedMesh m;
+  m.positions = coarse.positions;
+  std::map<std::pair<int, int>, int> midpoints;
+  auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    const auto found = midpoints.find(key);
+    if (found != midpoints.end()) return found->second;
+    const int index = static_cast<int>(m.positions.size());
+    m.positions.push_back(0.5 * (coarse.positions[a] + coarse.positions[b]));
+    midpoints.emplace(key, index);
+    return index;
+  };
+  for (const auto& t : coarse.triangles) {
+    const int a = t[0], b = t[1], c = t[2];
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    const Vec3 centroid = (coarse.positions[a] + coarse.positions[b] + coarse.positions[c]) / 3.0;
+    if (centroid.x() >= -1e-12) {
+      for (const std::array<int, 3>& u :
+           {std::array<int, 3>{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}})
+        m.triangles.push_back(u);
+    } else {
+      const int g = static_cast<int>(m.positions.size());
+      m.positions.push_back(centroid);
+      for (const std::array<int, 3>& u : {std::array<int, 3>{a, ab, g},
+                                          {ab, b, g},
+                                          {b, bc, g},
+                                          {bc, c, g},
+                                          {c, ca, g},
+                                          {ca, a, g}})
+        m.triangles.push_back(u);
+    }
+  }
+  return m;
+}
+
+IndexedMesh boxWithSidesTriangulatedApart(int n) {
+  IndexedMesh m;
+  std::map<std::array<long, 3>, int> vertexAt;  // on the grid of step 1 / n, exact
+  auto vertex = [&](const std::array<long, 3>& g) {
+    const auto found = vertexAt.find(g);
+    if (found != vertexAt.end()) return found->second;
+    const int index = static_cast<int>(m.positions.size());
+    m.positions.emplace_back(double(g[0]) / n, double(g[1]) / n, double(g[2]) / n);
+    vertexAt.emplace(g, index);
+    return index;
+  };
+  const std::array<long, 3> half{n, (3 * n) / 5, (2 * n) / 5};
+  // Each of the six faces: axis a fixed at +-half, spanned by axes u and v (u, v, a right-handed
+  // so the quads face outwards for the + side).
+  for (int a = 0; a < 3; ++a) {
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    for (int sign : {1, -1}) {
+      for (long i = -half[u]; i < half[u]; ++i)
+        for (long j = -half[v]; j < half[v]; ++j) {
+          auto at = [&](long di, long dj) {
+            std::array<long, 3> g{};
+            g[a] = sign * half[a];
+            g[u] = i + di;
+            g[v] = j + dj;
+            return vertex(g);
+          };
+          int q[4] = {at(0, 0), at(1, 0), at(1, 1), at(0, 1)};
+          if (sign < 0) std::swap(q[1], q[3]);
+          // The diagonal through the quad's lexicographically first corner on the x > 0 side,
+          // the other one on the x < 0 side (the first there by (-x, y, z) would make twins).
+          double centreX = 0.0;
+          for (int k : q) centreX += m.positions[k].x();
+          const double flip = centreX > 0.0 ? 1.0 : -1.0;
+          auto key = [&](int k) {
+            const Vec3& p = m.positions[k];
+            return std::array<double, 3>{flip * p.x(), p.y(), p.z()};
+          };
+          int first = 0;
+          for (int k = 1; k < 4; ++k)
+            if (key(q[k]) < key(q[first])) first = k;
+          if (centreX < 0.0) first = (first + 1) % 4;
+          const int a = q[first], b = q[(first + 1) % 4], c = q[(first + 2) % 4],
+                    d = q[(first + 3) % 4];
+          m.triangles.push_back({a, b, c});
+          m.triangles.push_back({a, c, d});
+        }
+    }
   }
   return m;
 }

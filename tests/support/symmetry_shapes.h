@@ -37,4 +37,16 @@ IndexedMesh mirrorTessellated(const MirrorSymmetricShape& shape, int levels);
 IndexedMesh jitteredHalfTessellated(const MirrorSymmetricShape& shape, int levels, double jitter,
                                     std::uint64_t seed);
 
+// The shape over an icosphere of `levels` subdivisions with flat faces (a faceted CAD-like model),
+// each face then triangulated within its plane: on the x > 0 side and on the plane into four by
+// its edge midpoints, on the x < 0 side into six around its centroid. Both sides are exactly the
+// same surface, mirrored, with different triangles.
+IndexedMesh facetedHalvesTriangulatedApart(const MirrorSymmetricShape& shape, int levels);
+
+// A box of half-extents 1, floor(3n / 5) / n and floor(2n / 5) / n (1, 0.6, 0.4 for n a multiple
+// of 5) with a grid of n x n quads per unit length, each quad split along a diagonal chosen so that
+// no triangle of the x < 0 side is the mirror image of one of the x > 0 side: a CAD-like model
+// whose flat faces are triangulated apart, symmetric about x = 0.
+IndexedMesh boxWithSidesTriangulatedApart(int n);
+
 }  // namespace symremesh::test

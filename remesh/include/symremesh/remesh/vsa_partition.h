@@ -5,6 +5,7 @@
 #pragma once
 
 #include "symremesh/core/progress.h"
+#include "symremesh/remesh/mirror_halves.h"
 #include "symremesh/remesh/partition.h"
 
 #include <cstdint>
@@ -29,8 +30,22 @@ struct PartitionOptions {
   double supportAngle = 30.0;
   bool supportFromPlanes = true;  // use the per-face support a plane carries (detection's), if any
   double minSupport = 0.5;   // a face uses its strongest plane only when its support is >= this
+  // After the split: components that are their own (or each other's) mirror image in a plane
+  // within mirror.tolerance of the diagonal have one side replaced by the other's reflection
+  // (mirror_halves.h), so both sides are triangulated alike; mirror.tolerance = 0 = never.
+  MirrorHalvesOptions mirror;
 
   void validate() const;     // throws UsageError
+};
+
+// What the construction's mirroring did (mirror_halves.h, MirroredHalves).
+struct MirrorSummary {
+  int plane = -1;               // the plane mirrored in, or -1
+  std::vector<int> components;  // per plane: the components that qualified
+  std::vector<double> area;     // per plane: the fraction of the surface area they cover
+  std::vector<double> twinned;  // per plane: the fraction of the area whose faces had twins
+  int totalComponents = 0;
+  std::string rejected;  // why no plane was used though some components qualified
 };
 
 struct PartitionResult {
@@ -40,6 +55,7 @@ struct PartitionResult {
   std::vector<StageTiming> timings;
   int iterations = 0;                 // Lloyd iterations run
   int teleports = 0;                  // teleportations applied (proxy merges and patch deletions)
+  MirrorSummary mirror;               // what the mirroring before the split did
 };
 
 // The stepwise form (CGAL's two-level API): construction splits the faces and computes the
@@ -74,6 +90,7 @@ class VsaPartitioner {
   const Partition& partition() const;  // labels refer to partition().split.mesh
   const std::vector<std::string>& warnings() const;
   const std::vector<StageTiming>& timings() const;
+  const MirrorSummary& mirror() const;  // what the construction's mirroring did
 
  private:
   struct Impl;

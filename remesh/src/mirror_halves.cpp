@@ -1,0 +1,443 @@
+// Mirroring one side of a near-exact mirror image onto the other, component by component.
+// Phases: components and their images from the mirror maps; the vertices of the candidates
+// measured; the plane chosen; the mesh rebuilt; its topology checked.
+#include "symremesh/remesh/mirror_halves.h"
+
+#include "symremesh/core/errors.h"
+#include "symremesh/core/parallel.h"
+#include "symremesh/core/triangle_tree.h"
+#include "symremesh/remesh/face_intersections.h"
+#include "symremesh/remesh/split_faces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace symremesh {
+
+void MirrorHalvesOptions::validate() const {
+  if (!(tolerance >= 0.0 && tolerance < 0.1))
+    throw UsageError("mirror tolerance must be in [0, 0.1) of the diagonal");
+  if (!(minArea >= 0.0 && minArea <= 1.0))
+    throw UsageError("mirror minimum area must be in [0, 1]");
+}
+
+namespace {
+
+// A face's twin: the face whose centroid is its reflected centroid within this x the diagonal
+// (a detected plane is placed to about 1e-6 of it: afa80697…, one of the ShapeNet soups, mirrors
+// vertex for vertex within 6.8e-6 about its detected plane).
+constexpr double kTwinDistance = 1e-5;
+// A component with at least this fraction of its area on faces with twins is left as it is.
+constexpr double kTwinnedFraction = 0.99;
+
+std::string rejectedForArea(double fraction) {
+  return "the components that are mirror images cover " +
+         std::to_string(static_cast<int>(std::lround(100.0 * fraction))) +
+         " % of the area, less than the minimum";
+}
+
+// Components (faces joined through shared vertices), Euler characteristic V - E + F and border
+// cycles: what mirroring must not change.
+struct Topology {
+  int components = 0;
+  long euler = 0;
+  int borderCycles = 0;
+  bool operator==(const Topology& o) const {
+    return components == o.components && euler == o.euler && borderCycles == o.borderCycles;
+  }
+};
+
+Topology topologyOf(const SurfaceMesh& mesh) {
+  Topology t;
+  const std::size_t nv = mesh.num_vertices();
+  std::vector<int> parent(nv);
+  for (std::size_t v = 0; v < nv; ++v) parent[v] = static_cast<int>(v);
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::vector<char> used(nv, 0);
+  for (auto f : mesh.faces()) {
+    int first = -1;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      used[v.idx()] = 1;
+      if (first < 0)
+        first = static_cast<int>(v.idx());
+      else
+        parent[find(static_cast<int>(v.idx()))] = find(first);
+    }
+  }
+  long vertices = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (used[v]) {
+      ++vertices;
+      t.components += find(static_cast<int>(v)) == static_cast<int>(v);
+    }
+  t.euler = vertices - static_cast<long>(mesh.number_of_edges()) +
+            static_cast<long>(mesh.number_of_faces());
+  std::vector<char> seen(mesh.num_halfedges(), 0);
+  for (auto h : mesh.halfedges()) {
+    if (!mesh.is_border(h) || seen[h.idx()]) continue;
+    ++t.borderCycles;
+    for (auto g : CGAL::halfedges_around_face(h, mesh)) seen[g.idx()] = 1;
+  }
+  return t;
+}
+
+// The faces `which` of `mesh` as a mesh of their own.
+IndexedMesh subMesh(const IndexedMesh& mesh, const std::vector<int>& which) {
+  IndexedMesh out;
+  std::unordered_map<int, int> local;
+  for (int f : which) {
+    std::array<int, 3> t;
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, added] =
+          local.emplace(mesh.triangles[f][k], static_cast<int>(out.positions.size()));
+      if (added) out.positions.push_back(mesh.positions[mesh.triangles[f][k]]);
+      t[k] = it->second;
+    }
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+// The topology of a mesh, or false when it is not a 2-manifold.
+bool topologyOf(const IndexedMesh& mesh, Topology& t) {
+  try {
+    t = topologyOf(toSurfaceMesh(mesh));
+    return true;
+  } catch (const ProcessingError&) {
+    return false;
+  }
+}
+
+// The mesh with the components marked in `keep` mirrored: keep[c] = +1 / -1 for a component that
+// is its own image (the side kept), 2 for the kept one of a pair, -2 for the one it replaces, 0
+// for a component left alone. `stands` gets, per face of the result, the component of the input it
+// stands for (a pair's reflected faces stand for the one replaced).
+struct Rebuilt {
+  IndexedMesh mesh;
+  std::vector<int> vertexOnPlane, originalFace, stands;
+  std::vector<char> mirroredFace;
+};
+
+Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector<int>& component,
+                const std::vector<int>& keep, const std::vector<int>& image,
+                const std::vector<int>& side, const std::vector<Plane>& planes, int planeIndex) {
+  const Plane& plane = planes[planeIndex];
+  const std::size_t nv = in.positions.size(), nf = in.triangles.size();
+  auto faceSide = [&](std::size_t f) {
+    int s = 0;
+    for (int v : in.triangles[f]) s = side[v] != 0 ? side[v] : s;
+    return s;
+  };
+  auto selfImage = [&](int c) { return keep[c] == 1 || keep[c] == -1; };
+  Rebuilt out;
+  std::vector<int> kept(nv, -1), reflected(nv, -1);
+  // What is kept keeps its vertices (those on the plane of a mirrored component moved exactly
+  // onto it) ...
+  auto keepVertex = [&](int v, bool onPlaneMoved) {
+    if (kept[v] < 0) {
+      kept[v] = static_cast<int>(out.mesh.positions.size());
+      const Vec3& p = in.positions[v];
+      const bool on = onPlaneMoved && side[v] == 0;
+      out.mesh.positions.push_back(on ? Vec3(p - plane.signedDistance(p) * plane.normal()) : p);
+      out.vertexOnPlane.push_back(on ? planeIndex : split.vertexOnPlane[v]);
+    }
+    return kept[v];
+  };
+  std::vector<std::size_t> source;  // the kept faces of mirrored components, to reflect
+  for (std::size_t f = 0; f < nf; ++f) {
+    const int c = component[f];
+    const auto& t = in.triangles[f];
+    if (keep[c] == -2 || (selfImage(c) && faceSide(f) == -keep[c])) continue;
+    const bool moved = keep[c] != 0;
+    out.mesh.triangles.push_back(
+        {keepVertex(t[0], moved), keepVertex(t[1], moved), keepVertex(t[2], moved)});
+    out.originalFace.push_back(split.originalFace[f]);
+    out.stands.push_back(c);
+    out.mirroredFace.push_back(moved);
+    if (moved && !(selfImage(c) && faceSide(f) == 0))
+      source.push_back(f);  // a face in the plane is its own image
+  }
+  // ... then every kept face of a mirrored component is added reflected and reversed.
+  auto reflectVertex = [&](int v, bool self) {
+    if (self && side[v] == 0) return kept[v];
+    if (reflected[v] < 0) {
+      reflected[v] = static_cast<int>(out.mesh.positions.size());
+      out.mesh.positions.push_back(plane.reflectPoint(out.mesh.positions[kept[v]]));
+      // A mark on a plane perpendicular to this one holds for the image too.
+      const int j = out.vertexOnPlane[kept[v]];
+      const bool perpendicular =
+          j >= 0 && std::abs(planes[j].normal().dot(plane.normal())) <= 1e-12;
+      out.vertexOnPlane.push_back(perpendicular ? j : -1);
+    }
+    return reflected[v];
+  };
+  for (std::size_t f : source) {
+    const int c = component[f];
+    const bool self = selfImage(c);
+    const auto& t = in.triangles[f];
+    out.mesh.triangles.push_back(
+        {reflectVertex(t[0], self), reflectVertex(t[2], self), reflectVertex(t[1], self)});
+    out.originalFace.push_back(split.originalFace[f]);
+    out.stands.push_back(self ? c : image[c]);
+    out.mirroredFace.push_back(1);
+  }
+  return out;
+}
+
+}  // namespace
+
+MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& planes,
+                            const MirrorMaps& maps, const std::vector<int>& component, int count,
+                            const MirrorHalvesOptions& options) {
+  options.validate();
+  MirroredHalves result;
+  result.components.assign(planes.size(), 0);
+  result.area.assign(planes.size(), 0.0);
+  result.twinned.assign(planes.size(), 0.0);
+  result.totalComponents = count;
+  const std::size_t nf = split.mesh.number_of_faces();
+  if (options.tolerance <= 0.0 || planes.empty() || nf == 0 || component.size() != nf)
+    return result;
+
+  // Phase 1: the free test: every face's reflected centroid lies within the tolerance of the
+  // surface (the maps' distances are fractions of the diagonal). A scan stops here.
+  std::vector<std::vector<char>> nearby(planes.size(), std::vector<char>(count, 1));
+  bool any = false;
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    for (std::size_t f = 0; f < nf; ++f)
+      if (maps.face[k][f] < 0 || maps.distance[k][f] > options.tolerance)
+        nearby[k][component[f]] = 0;
+    for (int c = 0; c < count; ++c) any |= nearby[k][c] != 0;
+  }
+  if (!any) return result;
+  const IndexedMesh in = toIndexedMesh(split.mesh);
+  const std::size_t nv = in.positions.size();
+  const double diagonal = boundingBox(in.positions).diagonal();
+  if (!(diagonal > 0.0)) return result;
+  const double limit = options.tolerance * diagonal;
+
+  // Phase 2: components: faces, vertices, area.
+  std::vector<std::vector<int>> facesOf(count), verticesOf(count);
+  std::vector<double> area(count, 0.0), faceArea(nf);
+  std::vector<Vec3> centroid(nf);
+  double totalArea = 0.0;
+  for (std::size_t f = 0; f < nf; ++f) {
+    facesOf[component[f]].push_back(static_cast<int>(f));
+    faceArea[f] = triangleArea(in, f);
+    area[component[f]] += faceArea[f];
+    totalArea += faceArea[f];
+    const auto& t = in.triangles[f];
+    centroid[f] = (in.positions[t[0]] + in.positions[t[1]] + in.positions[t[2]]) / 3.0;
+  }
+  const double twinDistance = kTwinDistance * diagonal;
+  // Components already triangulated alike (nearly every face has its exact mirror image, which
+  // the partition and the meshing pair already) are left as they are. At most the components
+  // left can qualify: stop here when they cover too little.
+  double bound = 0.0;
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    std::vector<double> twinArea(count, 0.0);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const int g = maps.face[k][f];
+      if (g >= 0 && (planes[k].reflectPoint(centroid[f]) - centroid[g]).squaredNorm() <=
+                        twinDistance * twinDistance)
+        twinArea[component[f]] += faceArea[f];
+    }
+    for (int c = 0; c < count; ++c) {
+      result.twinned[k] += twinArea[c] / totalArea;
+      if (twinArea[c] >= kTwinnedFraction * area[c]) nearby[k][c] = 0;
+    }
+    double near = 0.0;
+    for (int c = 0; c < count; ++c) near += nearby[k][c] ? area[c] : 0.0;
+    bound = std::max(bound, near / totalArea);
+  }
+  if (bound < options.minArea) {
+    result.rejected = rejectedForArea(bound);
+    return result;
+  }
+  {
+    std::vector<char> seen(nv, 0);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int v : in.triangles[f])
+        if (!seen[v]) {
+          seen[v] = 1;
+          verticesOf[component[f]].push_back(v);
+        }
+  }
+  std::vector<std::unique_ptr<TriangleTree>> trees(count);  // per component, built when needed
+  auto treeOf = [&](int c) -> const TriangleTree& {
+    if (!trees[c]) trees[c] = std::make_unique<TriangleTree>(subMesh(in, facesOf[c]));
+    return *trees[c];
+  };
+  std::vector<Topology> before(count);
+  std::vector<char> known(count, 0), manifold(count, 0);
+  auto topologyBefore = [&](int c) -> const Topology& {
+    if (!known[c]) {
+      known[c] = 1;
+      manifold[c] = topologyOf(subMesh(in, facesOf[c]), before[c]);
+    }
+    return before[c];
+  };
+
+  std::vector<std::vector<int>> image(planes.size(), std::vector<int>(count, -1));
+  std::vector<std::vector<int>> keepOf(planes.size());
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    const Plane& plane = planes[k];
+    std::vector<int>& im = image[k];
+    // Phase 3: the image of a component that passed is the component most of its faces' images
+    // land on.
+    std::vector<std::pair<int, int>> hits;  // (component, component hit)
+    for (std::size_t f = 0; f < nf; ++f)
+      if (nearby[k][component[f]]) hits.emplace_back(component[f], component[maps.face[k][f]]);
+    std::sort(hits.begin(), hits.end());
+    std::vector<int> votes(count, 0);
+    for (std::size_t i = 0; i < hits.size();) {
+      std::size_t j = i;
+      while (j < hits.size() && hits[j] == hits[i]) ++j;
+      const int c = hits[i].first;
+      if (static_cast<int>(j - i) > votes[c]) {
+        votes[c] = static_cast<int>(j - i);
+        im[c] = hits[i].second;
+      }
+      i = j;
+    }
+    // Phase 4: the candidates' vertices and centroids, reflected, lie within the tolerance of
+    // their image's own surface, both ways for a pair.
+    std::vector<char> verified(count, 0);
+    for (int c = 0; c < count; ++c) {
+      if (im[c] < 0) continue;
+      const TriangleTree& tree = treeOf(im[c]);
+      std::vector<Vec3> points;
+      for (int v : verticesOf[c]) points.push_back(in.positions[v]);
+      for (int f : facesOf[c]) points.push_back(centroid[f]);
+      std::vector<char> far(points.size(), 0);
+      parallelFor(
+          points.size(),
+          [&](std::size_t i) {
+            far[i] = tree.squaredDistance(plane.reflectPoint(points[i])) > limit * limit;
+          },
+          256);
+      verified[c] = std::find(far.begin(), far.end(), 1) == far.end();
+    }
+    for (int c = 0; c < count; ++c)
+      if (im[c] >= 0 && !(verified[c] && verified[im[c]] && im[im[c]] == c)) im[c] = -1;
+    // Too little left to reach minArea: the rest is not needed.
+    double verifiedArea = 0.0;
+    for (int c = 0; c < count; ++c)
+      if (im[c] >= 0) {
+        result.components[k] += 1;
+        verifiedArea += area[c] / totalArea;
+      }
+    result.area[k] = verifiedArea;
+    if (verifiedArea < options.minArea) continue;
+    result.components[k] = 0;
+    result.area[k] = 0.0;
+
+    // Phase 5: the kept side of each qualifying component. Vertex sides: 0 on the plane
+    // (marked so by the split, or within its tolerance), else the sign of the distance.
+    const double onTolerance = SplitOptions{}.planeTolerance * diagonal;
+    std::vector<int> side(nv, 0);
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double d = plane.signedDistance(in.positions[v]);
+      side[v] = split.vertexOnPlane[v] == static_cast<int>(k) || std::abs(d) <= onTolerance
+                    ? 0
+                    : (d > 0.0 ? 1 : -1);
+    }
+    std::vector<long> positive(count, 0), negative(count, 0);
+    for (std::size_t f = 0; f < nf; ++f) {
+      int s = 0;
+      for (int v : in.triangles[f]) s = side[v] != 0 ? side[v] : s;
+      positive[component[f]] += s > 0;
+      negative[component[f]] += s < 0;
+    }
+    std::vector<int> keep(count, 0);
+    for (int c = 0; c < count; ++c) {
+      if (im[c] < 0 || keep[c] != 0) continue;
+      const int o = im[c];
+      if (o == c) {
+        if (positive[c] + negative[c] > 0) keep[c] = positive[c] >= negative[c] ? 1 : -1;
+      } else if (topologyBefore(c) == topologyBefore(o) && manifold[c] && manifold[o]) {
+        const long fc = static_cast<long>(facesOf[c].size()),
+                   fo = static_cast<long>(facesOf[o].size());
+        const bool first = fc > fo || (fc == fo && positive[c] >= positive[o]);
+        keep[c] = first ? 2 : -2;
+        keep[o] = first ? -2 : 2;
+      }
+    }
+    // Phase 6: components whose mirrored faces do not have the topology they had are left alone
+    // (a component touching the plane at a vertex, say), until every mirrored one has.
+    for (int round = 0; round < 4; ++round) {
+      const Rebuilt r = rebuild(in, split, component, keep, im, side, planes, static_cast<int>(k));
+      std::vector<std::vector<int>> standing(count);
+      for (std::size_t f = 0; f < r.stands.size(); ++f)
+        if (r.mirroredFace[f]) standing[r.stands[f]].push_back(static_cast<int>(f));
+      bool changed = false;
+      for (int c = 0; c < count; ++c) {
+        if (keep[c] == 0) continue;
+        const Topology& was = topologyBefore(c);
+        Topology after;
+        if (manifold[c] && topologyOf(subMesh(r.mesh, standing[c]), after) && after == was)
+          continue;
+        if (keep[c] == 2 || keep[c] == -2) keep[im[c]] = 0;
+        keep[c] = 0;
+        changed = true;
+      }
+      if (!changed) break;
+    }
+    for (int c = 0; c < count; ++c)
+      if (keep[c] != 0) {
+        result.components[k] += 1;
+        result.area[k] += area[c] / totalArea;
+      }
+    keepOf[k] = std::move(keep);
+  }
+
+  // Phase 7: the plane with the most area that qualifies; its mesh, checked as a whole.
+  int best = -1;
+  for (std::size_t k = 0; k < planes.size(); ++k)
+    if (result.components[k] > 0 && (best < 0 || result.area[k] > result.area[best]))
+      best = static_cast<int>(k);
+  if (best < 0) return result;
+  if (result.area[best] < options.minArea) {
+    result.rejected = rejectedForArea(result.area[best]);
+    return result;
+  }
+  const Plane& plane = planes[best];
+  const double onTolerance = SplitOptions{}.planeTolerance * diagonal;
+  std::vector<int> side(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const double d = plane.signedDistance(in.positions[v]);
+    side[v] = split.vertexOnPlane[v] == best || std::abs(d) <= onTolerance ? 0 : (d > 0.0 ? 1 : -1);
+  }
+  Rebuilt r = rebuild(in, split, component, keepOf[best], image[best], side, planes, best);
+  SurfaceMesh mesh;
+  try {
+    mesh = toSurfaceMesh(r.mesh);
+  } catch (const ProcessingError&) {
+    result.rejected = "the mirrored mesh is not a 2-manifold";
+    return result;
+  }
+  if (!(topologyOf(mesh) == topologyOf(split.mesh))) {
+    result.rejected = "the mirrored mesh changes the topology";
+    return result;
+  }
+  if (!intersectingTriangles(r.mesh.positions, r.mesh.triangles).empty() &&
+      intersectingTriangles(in.positions, in.triangles).empty()) {
+    result.rejected = "the mirrored mesh intersects itself";
+    return result;
+  }
+  result.plane = best;
+  result.split.mesh = std::move(mesh);
+  result.split.originalFace = std::move(r.originalFace);
+  result.split.vertexOnPlane = std::move(r.vertexOnPlane);
+  result.mirroredFace = std::move(r.mirroredFace);
+  return result;
+}
+
+}  // namespace symremesh
