@@ -82,6 +82,18 @@ long eulerOf(const IndexedMesh& m) {
          static_cast<long>(m.triangles.size());
 }
 
+// The mirrored mesh: every vertex and every face has its mirror image, the input's surface area
+// and the given Euler characteristic. Returns it.
+IndexedMesh expectExactMirrorOf(const IndexedMesh& input, const MirroredHalves& m, const Plane& plane, long euler) {
+  const IndexedMesh out = toIndexedMesh(m.split.mesh);
+  const auto [vertices, faces] = mirroredFractions(out, plane);
+  EXPECT_EQ(vertices, 1.0);
+  EXPECT_EQ(faces, 1.0);
+  EXPECT_NEAR(surfaceArea(out), surfaceArea(input), 1e-9 * surfaceArea(input));
+  EXPECT_EQ(eulerOf(out), euler);
+  return out;
+}
+
 TEST(MirrorHalves, MakesSidesTriangulatedApartExactMirrorImagesUnderRigidMotions) {
   const test::MirrorSymmetricShape shape(3);
   const IndexedMesh base = test::facetedHalvesTriangulatedApart(shape, 2);
@@ -97,14 +109,9 @@ TEST(MirrorHalves, MakesSidesTriangulatedApartExactMirrorImagesUnderRigidMotions
     ASSERT_EQ(m.plane, 0);
     EXPECT_EQ(m.components[0], 1);
     EXPECT_NEAR(m.area[0], 1.0, 1e-12);
-    const IndexedMesh out = toIndexedMesh(m.split.mesh);
-    const auto [vertices, faces] = mirroredFractions(out, plane);
-    EXPECT_EQ(vertices, 1.0);
-    EXPECT_EQ(faces, 1.0);
-    // The same surface, closed, with the input's Euler characteristic; the side kept is the
-    // one with more faces (six per facet), so the output has that many.
-    EXPECT_NEAR(surfaceArea(out), surfaceArea(input), 1e-9 * surfaceArea(input));
-    EXPECT_EQ(eulerOf(out), 2);
+    // Closed, a sphere; the side kept is the one with more faces (six per facet), so the
+    // output has that many.
+    const IndexedMesh out = expectExactMirrorOf(input, m, plane, 2);
     EXPECT_GT(out.numFaces(), input.numFaces());
     EXPECT_EQ(m.split.originalFace.size(), out.numFaces());
     for (int f : m.split.originalFace) {
@@ -139,12 +146,7 @@ TEST(MirrorHalves, ReplacesOneOfTwoComponentsThatAreEachOthersImage) {
   ASSERT_EQ(m.plane, 0);
   EXPECT_EQ(m.totalComponents, 2);
   EXPECT_EQ(m.components[0], 2);
-  const IndexedMesh out = toIndexedMesh(m.split.mesh);
-  const auto [vertices, faces] = mirroredFractions(out, plane);
-  EXPECT_EQ(vertices, 1.0);
-  EXPECT_EQ(faces, 1.0);
-  EXPECT_NEAR(surfaceArea(out), surfaceArea(input), 1e-9 * surfaceArea(input));
-  EXPECT_EQ(eulerOf(out), 4);
+  expectExactMirrorOf(input, m, plane, 4);  // two spheres
 }
 
 TEST(MirrorHalves, LeavesWhatIsNotAMirrorImageWithinTheToleranceAlone) {
