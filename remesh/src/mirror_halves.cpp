@@ -115,6 +115,19 @@ bool topologyOf(const IndexedMesh& mesh, Topology& t) {
   }
 }
 
+// Per vertex: 0 on plane k (marked so by the split, or within its tolerance), else the sign of its
+// distance.
+std::vector<int> sidesOf(const IndexedMesh& in, const SplitMesh& split,
+                         const std::vector<Plane>& planes, int k, double diagonal) {
+  const double onTolerance = SplitOptions{}.planeTolerance * diagonal;
+  std::vector<int> side(in.positions.size(), 0);
+  for (std::size_t v = 0; v < side.size(); ++v) {
+    const double d = planes[k].signedDistance(in.positions[v]);
+    side[v] = split.vertexOnPlane[v] == k || std::abs(d) <= onTolerance ? 0 : (d > 0.0 ? 1 : -1);
+  }
+  return side;
+}
+
 // The mesh with the components marked in `keep` mirrored: keep[c] = +1 / -1 for a component that
 // is its own image (the side kept), 2 for the kept one of a pair, -2 for the one it replaces, 0
 // for a component left alone. `stands` gets, per face of the result, the component of the input it
@@ -339,16 +352,8 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
     result.components[k] = 0;
     result.area[k] = 0.0;
 
-    // Phase 5: the kept side of each qualifying component. Vertex sides: 0 on the plane
-    // (marked so by the split, or within its tolerance), else the sign of the distance.
-    const double onTolerance = SplitOptions{}.planeTolerance * diagonal;
-    std::vector<int> side(nv, 0);
-    for (std::size_t v = 0; v < nv; ++v) {
-      const double d = plane.signedDistance(in.positions[v]);
-      side[v] = split.vertexOnPlane[v] == static_cast<int>(k) || std::abs(d) <= onTolerance
-                    ? 0
-                    : (d > 0.0 ? 1 : -1);
-    }
+    // Phase 5: the kept side of each qualifying component.
+    const std::vector<int> side = sidesOf(in, split, planes, static_cast<int>(k), diagonal);
     std::vector<long> positive(count, 0), negative(count, 0);
     for (std::size_t f = 0; f < nf; ++f) {
       int s = 0;
@@ -408,14 +413,8 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
     result.rejected = rejectedForArea(result.area[best]);
     return result;
   }
-  const Plane& plane = planes[best];
-  const double onTolerance = SplitOptions{}.planeTolerance * diagonal;
-  std::vector<int> side(nv, 0);
-  for (std::size_t v = 0; v < nv; ++v) {
-    const double d = plane.signedDistance(in.positions[v]);
-    side[v] = split.vertexOnPlane[v] == best || std::abs(d) <= onTolerance ? 0 : (d > 0.0 ? 1 : -1);
-  }
-  Rebuilt r = rebuild(in, split, component, keepOf[best], image[best], side, planes, best);
+  Rebuilt r = rebuild(in, split, component, keepOf[best], image[best],
+                      sidesOf(in, split, planes, best, diagonal), planes, best);
   SurfaceMesh mesh;
   try {
     mesh = toSurfaceMesh(r.mesh);
