@@ -94,6 +94,11 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
          "two edges of its triangle where the output stays valid and symmetric (0 = off)")
       ->check(CLI::Range(0.0, 30.0))
       ->capture_default_str();
+  cmd->add_option("--max-projection", m.maxProjection,
+                  "an anchor or secondary point moves onto its patch planes by at most this x the "
+                  "bbox diagonal (0 = the points stay at their input vertices)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("--max-deviation", m.maxDeviation,
                   "a mesh vertex farther than this x the bbox diagonal from the output gets a point (0 = unchecked)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();

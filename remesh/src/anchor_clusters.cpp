@@ -158,9 +158,7 @@ int mergeAnchorClusters(const PatchMesh& mesh, const ChordSet& chords, MeshPoint
         }
     }
     representative[c] = lead;
-    Vec3 sum = Vec3::Zero();
-    for (int patch : cluster.patches) sum += mesh.patches[patch].project(cluster.centroid);
-    points.points[lead].position = sum / static_cast<double>(cluster.patches.size());
+    points.points[lead].position = meanProjection(mesh, cluster.patches, cluster.centroid);
     for (int p : cluster.members)
       if (p != lead) {
         mergedInto[p] = lead;

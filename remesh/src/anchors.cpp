@@ -48,13 +48,18 @@ std::vector<int> incidentPatches(const PatchMesh& mesh, int vertex) {
   return patches;
 }
 
-Vec3 projectedPosition(const PatchMesh& mesh, int vertex) {
-  const std::vector<int> patches = incidentPatches(mesh, vertex);
-  const Vec3& p = mesh.positions[vertex];
+Vec3 meanProjection(const PatchMesh& mesh, const std::vector<int>& patches, const Vec3& p) {
   if (patches.empty()) return p;
   Vec3 sum = Vec3::Zero();
   for (int patch : patches) sum += mesh.patches[patch].project(p);
-  return sum / static_cast<double>(patches.size());
+  const Vec3 shift = sum / static_cast<double>(patches.size()) - p;
+  const double length = shift.norm();
+  if (length <= mesh.maxProjection) return p + shift;
+  return p + shift * (mesh.maxProjection / length);
+}
+
+Vec3 projectedPosition(const PatchMesh& mesh, int vertex) {
+  return meanProjection(mesh, incidentPatches(mesh, vertex), mesh.positions[vertex]);
 }
 
 std::vector<char> findAnchorVertices(const PatchMesh& mesh, bool planeVertices) {

@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <future>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -56,6 +57,7 @@ void MeshingOptions::validate() const {
     throw UsageError("meshing: minPatchFraction must be in [0, 1)");
   if (maxRepairRounds < 0) throw UsageError("meshing: maxRepairRounds must be >= 0");
   if (!(maxDeviation >= 0.0)) throw UsageError("meshing: maxDeviation must be >= 0");
+  if (!(maxProjection >= 0.0)) throw UsageError("meshing: maxProjection must be >= 0");
   fit.validate();
 }
 
@@ -114,7 +116,11 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
 
   // Phase 1: the flattened partition.
   reportProgress(progress, "meshing", 0.0);
-  const PatchMesh mesh = buildPatchMesh(partition, options.minPatchFraction, options.mirrorLabels);
+  const PatchMesh mesh = [&] {
+    PatchMesh m = buildPatchMesh(partition, options.minPatchFraction, options.mirrorLabels);
+    m.maxProjection = options.maxProjection * m.diagonal;
+    return m;
+  }();
   clock.lap("meshing: patches");
 
   // Phase 2: anchors, chords, correspondences, secondary points.
@@ -130,6 +136,10 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
   for (const MeshPoint& p : points.points) report.mirroredAnchors += p.partner >= 0 ? 1 : 0;
   placeSecondaryPoints(mesh, options.chordError, options.dihedralWeight, chords, points);
   report.secondaryPoints = points.size() - report.anchors;
+  for (const MeshPoint& p : points.points)
+    if (mesh.maxProjection > 0.0 &&
+        (p.position - mesh.positions[p.vertex]).norm() >= (1.0 - 1e-9) * mesh.maxProjection)
+      report.limitedProjections += 1;
   clock.lap("meshing: anchors and chords");
   reportProgress(progress, "meshing", 0.3);
 
@@ -285,25 +295,55 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
                           const ProgressCallback& progress) {
   options.validate();
   MeshingResult result = meshOnce(partition, options, progress);
+  MeshingOptions used = options;
+  // Meshes again with `relaxed` options; the retry replaces `result` where `better` holds for it,
+  // its report then starting with the earlier attempts' time and `note`.
+  auto retry = [&](const MeshingOptions& relaxed, const std::string& stage, const std::string& note,
+                   auto better) {
+    MeshingResult again = meshOnce(partition, relaxed, progress);
+    if (!better(again.report)) return false;
+    double first = 0.0;
+    for (const StageTiming& t : result.report.timings) first += t.seconds;
+    again.report.timings.insert(again.report.timings.begin(), {stage, first});
+    again.report.notes.insert(again.report.notes.begin(), note);
+    result = std::move(again);
+    used = relaxed;
+    return true;
+  };
   // A merged anchor cluster the repair cannot mend must not cost the simplification: mesh again
   // without the clusters (5 of the 40 ShapeNet soups at 100 proxies, 2 of which fell back to the
   // input without this retry, a non-manifold vertex left).
   if (result.report.fellBackToInput && result.report.mergedAnchors > 0) {
-    MeshingOptions separate = options;
+    MeshingOptions separate = used;
     separate.anchorClusterLength = 0.0;
-    MeshingResult retry = meshOnce(partition, separate, progress);
-    if (!retry.report.fellBackToInput) {
-      double first = 0.0;
-      for (const StageTiming& t : result.report.timings) first += t.seconds;
-      retry.report.timings.insert(retry.report.timings.begin(),
-                                  {"meshing: attempt with anchor clusters", first});
-      const std::string note = "the repair did not converge with " +
-                               std::to_string(result.report.mergedAnchors) +
-                               " anchors merged into clusters: meshed again without them";
-      retry.report.notes.insert(retry.report.notes.begin(), note);
-      retry.report.clustersDropped = true;
-      result = std::move(retry);
-    }
+    const std::string note = "the repair did not converge with " +
+                             std::to_string(result.report.mergedAnchors) +
+                             " anchors merged into clusters: meshed again without them";
+    if (retry(separate, "meshing: attempt with anchor clusters", note,
+              [](const MeshingReport& r) { return !r.fellBackToInput; }))
+      result.report.clustersDropped = true;
+  }
+  // Neither may a limited projection: points moved part of the way onto huge curved patches can
+  // leave self-intersections the repair mends only with all of a patch's vertices (face.obj at 2
+  // proxies over its 3 planes: a patch, 32,496 faces; unlimited, 1,668).
+  if ((result.report.fellBackToInput || result.report.fullFallbacks > 0) &&
+      result.report.limitedProjections > 0) {
+    MeshingOptions unlimited = used;
+    unlimited.maxProjection = std::numeric_limits<double>::infinity();
+    const MeshingReport first = result.report;
+    const std::string failure = first.fellBackToInput
+                                    ? "the repair did not converge"
+                                    : "the repair needed every vertex of " +
+                                          std::to_string(first.fullFallbacks) +
+                                          (first.fullFallbacks == 1 ? " patch" : " patches");
+    const std::string note = failure + " with " + std::to_string(first.limitedProjections) +
+                             " projections limited: meshed again without the limit";
+    if (retry(unlimited, "meshing: attempt with limited projections", note,
+              [&first](const MeshingReport& r) {
+                return !r.fellBackToInput &&
+                       (first.fellBackToInput || r.fullFallbacks < first.fullFallbacks);
+              }))
+      result.report.projectionLimitDropped = true;
   }
   return result;
 }

@@ -246,6 +246,16 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_EQ(kept["removed_edges"].get<int>(), 0);
   EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --needle-angle 31").code,
             2);
+  // --max-projection reaches the anchors and the report: at 20 proxies the mask's curved patches
+  // carry some points the full default, more at a tighter limit, none unlimited.
+  const auto tight = clustered("--max-projection 0.001"), free = clustered("--max-projection 1");
+  EXPECT_EQ(merging["max_projection"].get<double>(), 0.02);
+  EXPECT_GT(merging["limited_projections"].get<int>(), 0);
+  EXPECT_GT(tight["limited_projections"].get<int>(), merging["limited_projections"].get<int>());
+  EXPECT_EQ(free["limited_projections"].get<int>(), 0);
+  EXPECT_FALSE(merging["projection_limit_dropped"].get<bool>());
+  EXPECT_EQ(
+      run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --max-projection -1").code, 2);
 }
 
 // ShapeNet soups with many components whose simplification once fell back to the input (an

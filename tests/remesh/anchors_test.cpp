@@ -71,6 +71,51 @@ TEST(Anchors, PositionsAverageTheIncidentPlanes) {
   }
 }
 
+// Few proxies on a blob: curved patches whose planes lie far from their junctions. The limit moves
+// every anchor and secondary point the same way at most maxProjection, and the points that pair
+// stay exact mirror images.
+TEST(Anchors, ProjectionsMoveAPointAtMostTheLimit) {
+  const Partition partition = clusteredPartition(symmetricBlob(3), 4, kPlaneX);
+  PatchMesh mesh = buildPatchMesh(partition);
+  const double limit = 0.01 * mesh.diagonal;
+  int beyond = 0;
+  for (int v = 0; v < mesh.numVertices(); ++v)
+    if ((projectedPosition(mesh, v) - mesh.positions[v]).norm() > limit) beyond += 1;
+  ASSERT_GT(beyond, 0) << "the test needs projections beyond the limit";
+  const PatchMesh unlimited = mesh;
+  mesh.maxProjection = limit;
+  std::vector<char> isAnchor = findAnchorVertices(mesh, false);
+  ChordSet chords = traceChords(mesh, isAnchor);
+  MeshPoints points = placeAnchors(mesh, isAnchor, 0.05);
+  matchChords(mesh, points, chords);
+  placeSecondaryPoints(mesh, 0.02, true, chords, points);
+  int limited = 0;
+  for (const MeshPoint& p : points.points) {
+    const Vec3& at = mesh.positions[p.vertex];
+    const Vec3 shift = p.position - at;
+    const Vec3 full = projectedPosition(unlimited, p.vertex) - at;
+    EXPECT_LE(shift.norm(), limit * (1.0 + 1e-12)) << p.vertex;
+    EXPECT_LE(shift.cross(full).norm(), 1e-12 * mesh.diagonal * mesh.diagonal) << p.vertex;
+    EXPECT_GE(shift.dot(full), 0.0) << p.vertex;
+    if (full.norm() > limit) {
+      limited += 1;
+      EXPECT_NEAR(shift.norm(), limit, 1e-12 * mesh.diagonal) << p.vertex;
+    } else {
+      EXPECT_NEAR((shift - full).norm(), 0.0, 1e-12 * mesh.diagonal) << p.vertex;
+    }
+  }
+  EXPECT_GT(limited, 0);
+  mirrorPartners(mesh, points);
+  int paired = 0;
+  for (const MeshPoint& p : points.points) {
+    if (p.partner < 0) continue;
+    paired += 1;
+    const Vec3 image = mesh.reflect(p.plane, points.points[p.partner].position);
+    EXPECT_LE((p.position - image).norm(), 1e-12 * mesh.diagonal);
+  }
+  EXPECT_GT(paired, 0);
+}
+
 TEST(Anchors, MirroredConfigurationsCorrespondExactly) {
   const Stages s = runStages(clusteredPartition(symmetricBlob(3), 12, kPlaneX));
   int paired = 0;

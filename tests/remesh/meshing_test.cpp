@@ -209,6 +209,9 @@ TEST(Meshing, ReportsTimingsAndRejectsBadOptions) {
   bad = MeshingOptions{};
   bad.maxRepairRounds = -1;
   EXPECT_THROW(bad.validate(), UsageError);
+  bad = MeshingOptions{};
+  bad.maxProjection = -0.01;
+  EXPECT_THROW(bad.validate(), UsageError);
 }
 
 TEST(Meshing, RealMeshesAreValidAt30And200Proxies) {
@@ -588,9 +591,43 @@ TEST(RemeshSurface, SoupTriangulatedApartOnItsTwoSidesComesOutAnExactMirrorImage
   }
 }
 
+// A ShapeNet soup, a thin curved slab of 5 components, mirrored before the partition: at 50
+// proxies one proxy's mirror pair of strips bends round its rim, and the strips' planes lie 0.15
+// of the diagonal from the junction where they meet the border. Projected onto them in full, that
+// anchor left the surface: RMSD 2.2e-3 (seed 1) and 4.8e-3 (seed 2), Hausdorff 5 % of the
+// diagonal, against 5e-4 ... 6e-4 meshed without the mirroring. Limited to maxProjection: 7.8e-4
+// and 7.3e-4 (Hausdorff 1.1e-2 and 1.7e-2), exact mirror images still.
+TEST(RemeshSurface, JunctionsOfACurvedStripStayOnTheSurface) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "shapenet/afa806973174e442ac4f72bf08dc79a6.obj");
+  const RepairResult repaired = repairMesh(readMeshFile(path));
+  DetectOptions detect;
+  detect.maxPlanes = 1;
+  const std::vector<SymmetryPlane> planes =
+      detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  ASSERT_EQ(planes.size(), 1u);
+  const EvaluateOptions fast = fastEvaluation();
+  for (std::uint64_t seed : {1u, 2u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    RemeshOptions options;
+    options.partition.proxies = 50;
+    options.partition.seed = seed;
+    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+    EXPECT_EQ(r.partition.mirror.plane, 0);
+    ASSERT_TRUE(r.meshing.valid);
+    EXPECT_GT(r.meshing.limitedProjections, 0);
+    const EvaluateResult e =
+        evaluate(toIndexedMesh(repaired.mesh), toIndexedMesh(r.mesh), {}, fast);
+    EXPECT_LT(e.rmsd, 1e-3);
+    EXPECT_LT(e.hausdorff, 0.02);
+    EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), planes[0].plane, 50000, 3), 1e-12);
+  }
+}
+
 // face.obj at 2 proxies with its 3 detected planes: each proxy has 4 patches, and a defect at a
 // border that the local points do not mend sent a patch of ~16,000 vertices to all of them
 // (32,424 output faces from 51,712). The fallback now grows by 32 x 4^j points per round: 1,668.
+// With the projections limited to 2 % of the diagonal, a patch needed all its vertices again
+// (32,496 faces): the meshing then runs once more unlimited (1,668).
 TEST(RemeshSurface, AFewProxiesOverSeveralPlanesStaySimplified) {
   if (underSanitizer())
     GTEST_SKIP() << "face.obj's detection and repair are slow under the sanitizers";

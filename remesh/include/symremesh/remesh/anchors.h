@@ -2,8 +2,9 @@
 // vertex where three or more patch boundaries or borders meet (three or more boundary edges: three
 // patches, or a region boundary meeting a border), or a split vertex on a symmetry plane whose two
 // sides went to different patches. Its position is the average of its projections onto the planes
-// of its incident patches. v_i <-> v_j correspond when the patches around v_i reflect onto exactly
-// the patches around v_j; corresponding points are then placed as exact mirror images.
+// of its incident patches (moved at most PatchMesh::maxProjection). v_i <-> v_j correspond when the
+// patches around v_i reflect onto exactly the patches around v_j; corresponding points are then
+// placed as exact mirror images.
 #pragma once
 
 #include "symremesh/remesh/patch_mesh.h"
@@ -42,7 +43,12 @@ std::vector<int> boundaryDegree(const PatchMesh& mesh);
 // The sorted patches around a vertex.
 std::vector<int> incidentPatches(const PatchMesh& mesh, int vertex);
 
-// Average of the projections of a vertex onto its incident patch planes.
+// Average of the projections of `p` onto the planes of `patches`, moved at most
+// mesh.maxProjection from `p` (along the same direction): a patch far from planar, such as a strip
+// bending round a rounded edge, would otherwise carry its junctions off the surface.
+Vec3 meanProjection(const PatchMesh& mesh, const std::vector<int>& patches, const Vec3& p);
+
+// meanProjection of a vertex onto its incident patches.
 Vec3 projectedPosition(const PatchMesh& mesh, int vertex);
 
 // Anchor flags per vertex: boundary degree >= 3, and (when `planeVertices`) split vertices on a

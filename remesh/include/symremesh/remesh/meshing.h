@@ -55,6 +55,15 @@ struct MeshingOptions {
                                       // each (anchor_clusters.h). Planted halves tessellated
                                       // differently, 50 proxies: seeds 1 ... 60 exact (10 of 24
                                       // within 1e-4 without); 0 = none
+  double maxProjection = 0.02;  // an anchor or secondary point moves onto its patch planes (the
+                                // mean of its projections) by at most this x the diagonal. A
+                                // patch far from planar carried its junctions off the surface:
+                                // ShapeNet afa80697 at 50 proxies, a strip bending round a rim,
+                                // 0.15 of the diagonal, RMSD 2.2e-3 (7.8e-4 limited). Validity
+                                // sweep (66 runs): RMSD 0.83x (soups 0.73x, shared meshes 1.00x),
+                                // symmetry error 0.84x. At 0.01 the soups gain more (0.69x) but
+                                // fandisk's creases lose (50 proxies, seed 1: RMSD 1.48e-3 ->
+                                // 1.96e-3); 0 = the points stay at their vertices
   double maxDeviation = 0.05;  // a mesh vertex farther than this x the diagonal from the output
                                // marks a lost feature (an ear cut at its base): its patch gets a
                                // point there; 0 = not checked
@@ -74,6 +83,9 @@ struct MeshingReport {
   bool clustersDropped = false;    // the repair failed with the merged clusters: meshed again
                                    // without them (mergedAnchors is then 0)
   int secondaryPoints = 0;
+  int limitedProjections = 0;           // anchors and secondary points moved the full maxProjection
+  bool projectionLimitDropped = false;  // the repair needed whole patches (or fell back to the
+                                        // input) with the limit: meshed again without it
   int flips = 0;
   int collapses = 0;               // degenerate faces removed by an edge collapse
   int removedEdges = 0;            // needle edges removed (points merged) by the edge removal

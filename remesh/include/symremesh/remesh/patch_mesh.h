@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace symremesh {
@@ -43,6 +44,9 @@ struct PatchMesh {
   std::vector<int> componentEuler;                 // V - E + F of each component
   std::vector<int> componentBorderEdges;           // border edges of each component
   double diagonal = 1.0;                           // bounding-box diagonal
+  // The farthest an output point moves onto its patch planes (absolute; the meshing sets
+  // MeshingOptions::maxProjection x diagonal).
+  double maxProjection = std::numeric_limits<double>::infinity();
 
   int numVertices() const { return static_cast<int>(positions.size()); }
   int numFaces() const { return static_cast<int>(triangles.size()); }
