@@ -32,6 +32,22 @@ EvaluateOptions fastEvaluation() {
   return options;
 }
 
+// The one plane `symremesh run --max-planes 1` detects, with detection's face support.
+std::vector<SymmetryPlane> topPlane(const SurfaceMesh& mesh) {
+  DetectOptions detect;
+  detect.maxPlanes = 1;
+  return detectSymmetries(toIndexedMesh(mesh), detect).planes;
+}
+
+// `mesh` remeshed with `planes` at 50 proxies and `seed`, the other options at their defaults.
+RemeshResult remeshAt50Proxies(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
+                               std::uint64_t seed) {
+  RemeshOptions options;
+  options.partition.proxies = 50;
+  options.partition.seed = seed;
+  return remeshSurface(mesh, planes, options);
+}
+
 MeshingResult meshOf(const Partition& partition, const MeshingOptions& options = {}) {
   return extractMesh(partition, options);
 }
@@ -467,9 +483,7 @@ TEST(RemeshSurface, NoFeatureIsLostOnTheBunny) {
   if (underSanitizer()) GTEST_SKIP() << "slow under the sanitizers";
   SYMREMESH_REQUIRE_SHARED_MESH(path, "stanford-bunny.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
-  DetectOptions detect;  // as `symremesh run --max-planes 1`: the plane with its face support
-  detect.maxPlanes = 1;
-  const std::vector<SymmetryPlane> planes = detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  const std::vector<SymmetryPlane> planes = topPlane(repaired.mesh);
   ASSERT_EQ(planes.size(), 1u);
   RemeshOptions options;
   options.partition.proxies = 30;
@@ -538,10 +552,7 @@ TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
   const RepairResult repaired = repairMesh(readMeshFile(path));
   EXPECT_EQ(repaired.report.flapFaces, 2);
   EXPECT_EQ(repaired.report.components, 3);
-  DetectOptions detect;
-  detect.maxPlanes = 1;
-  const std::vector<SymmetryPlane> planes =
-      detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  const std::vector<SymmetryPlane> planes = topPlane(repaired.mesh);
   ASSERT_EQ(planes.size(), 1u);
   ASSERT_FALSE(planes[0].faceSupport.empty());
   expectExactMirrorAt50Proxies(repaired.mesh, planes, {1, 4, 5, 7, 15});
@@ -556,9 +567,7 @@ TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
 TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "face.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
-  DetectOptions detect;
-  detect.maxPlanes = 1;
-  std::vector<SymmetryPlane> planes = detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  std::vector<SymmetryPlane> planes = topPlane(repaired.mesh);
   ASSERT_EQ(planes.size(), 1u);
   planes[0].faceSupport.clear();  // as read from a planes file
   expectExactMirrorAt50Proxies(repaired.mesh, planes, {0, 3});
@@ -571,17 +580,11 @@ TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
 TEST(RemeshSurface, SoupTriangulatedApartOnItsTwoSidesComesOutAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "shapenet/cadd6125bf30f513e10a48f2bbb9bef4.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
-  DetectOptions detect;
-  detect.maxPlanes = 1;
-  const std::vector<SymmetryPlane> planes =
-      detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  const std::vector<SymmetryPlane> planes = topPlane(repaired.mesh);
   ASSERT_EQ(planes.size(), 1u);
   for (std::uint64_t seed : {0u, 1u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
-    RemeshOptions options;
-    options.partition.proxies = 50;
-    options.partition.seed = seed;
-    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+    const RemeshResult r = remeshAt50Proxies(repaired.mesh, planes, seed);
     EXPECT_EQ(r.partition.mirror.plane, 0);
     EXPECT_EQ(r.partition.mirror.components[0], 1);
     ASSERT_TRUE(r.meshing.valid);
@@ -600,18 +603,12 @@ TEST(RemeshSurface, SoupTriangulatedApartOnItsTwoSidesComesOutAnExactMirrorImage
 TEST(RemeshSurface, JunctionsOfACurvedStripStayOnTheSurface) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "shapenet/afa806973174e442ac4f72bf08dc79a6.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
-  DetectOptions detect;
-  detect.maxPlanes = 1;
-  const std::vector<SymmetryPlane> planes =
-      detectSymmetries(toIndexedMesh(repaired.mesh), detect).planes;
+  const std::vector<SymmetryPlane> planes = topPlane(repaired.mesh);
   ASSERT_EQ(planes.size(), 1u);
   const EvaluateOptions fast = fastEvaluation();
   for (std::uint64_t seed : {1u, 2u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
-    RemeshOptions options;
-    options.partition.proxies = 50;
-    options.partition.seed = seed;
-    const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
+    const RemeshResult r = remeshAt50Proxies(repaired.mesh, planes, seed);
     EXPECT_EQ(r.partition.mirror.plane, 0);
     ASSERT_TRUE(r.meshing.valid);
     EXPECT_GT(r.meshing.limitedProjections, 0);
