@@ -27,6 +27,8 @@ namespace {
 
 constexpr int kDeviationRounds = 8;  // refinement rounds spent on lost features at most
 constexpr int kEdgeRemovalAttempts = 4;  // edge removals tried, freezing what broke the last one
+constexpr int kFallbackDominance = 20;   // repair points per placed point that make the output a
+                                         // fallback (the retry without the projection limit)
 
 SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
   IndexedMesh out;
@@ -296,15 +298,25 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   options.validate();
   MeshingResult result = meshOnce(partition, options, progress);
   MeshingOptions used = options;
-  // Meshes again with `relaxed` options; the retry replaces `result` where `better` holds for it,
-  // its report then starting with the earlier attempts' time and `note`.
-  auto retry = [&](const MeshingOptions& relaxed, const std::string& stage, const std::string& note,
+  // Meshes again with `relaxed` options, called `what`; the retry replaces `result` where `better`
+  // holds for it, its report then starting with the earlier attempts' time and `note`. A retry
+  // that is not better is dropped, its time kept in the report.
+  auto retry = [&](const MeshingOptions& relaxed, const std::string& what, const std::string& note,
                    auto better) {
     MeshingResult again = meshOnce(partition, relaxed, progress);
-    if (!better(again.report)) return false;
-    double first = 0.0;
-    for (const StageTiming& t : result.report.timings) first += t.seconds;
-    again.report.timings.insert(again.report.timings.begin(), {stage, first});
+    auto seconds = [](const MeshingReport& r) {
+      double total = 0.0;
+      for (const StageTiming& t : r.timings) total += t.seconds;
+      return total;
+    };
+    if (!better(again.report)) {
+      result.report.timings.push_back(
+          {"meshing: attempt " + what + " (dropped)", seconds(again.report)});
+      return false;
+    }
+    again.report.timings.insert(
+        again.report.timings.begin(),
+        {"meshing: earlier attempts (then " + what + ")", seconds(result.report)});
     again.report.notes.insert(again.report.notes.begin(), note);
     result = std::move(again);
     used = relaxed;
@@ -319,15 +331,21 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
     const std::string note = "the repair did not converge with " +
                              std::to_string(result.report.mergedAnchors) +
                              " anchors merged into clusters: meshed again without them";
-    if (retry(separate, "meshing: attempt with anchor clusters", note,
+    if (retry(separate, "without anchor clusters", note,
               [](const MeshingReport& r) { return !r.fellBackToInput; }))
       result.report.clustersDropped = true;
   }
   // Neither may a limited projection: points moved part of the way onto huge curved patches can
   // leave self-intersections the repair mends only with all of a patch's vertices (face.obj at 2
-  // proxies over its 3 planes: a patch, 32,496 faces; unlimited, 1,668).
-  if ((result.report.fellBackToInput || result.report.fullFallbacks > 0) &&
-      result.report.limitedProjections > 0) {
+  // proxies over its 3 planes: a patch, 16,589 points added to 27, 32,496 faces; unlimited,
+  // 1,668). Only where the fallback is most of the output: on the ShapeNet soups the repair's
+  // points are 0.1 ... 17x the meshing's own where patches fall back, the same unlimited, and a
+  // second meshing there cost up to 5 s for nothing.
+  const MeshingReport& done = result.report;
+  if ((done.fellBackToInput ||
+       (done.fullFallbacks > 0 &&
+        done.repairsAddedPoints > kFallbackDominance * (done.anchors + done.secondaryPoints))) &&
+      done.limitedProjections > 0) {
     MeshingOptions unlimited = used;
     unlimited.maxProjection = std::numeric_limits<double>::infinity();
     const MeshingReport first = result.report;
@@ -338,11 +356,10 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
                                           (first.fullFallbacks == 1 ? " patch" : " patches");
     const std::string note = failure + " with " + std::to_string(first.limitedProjections) +
                              " projections limited: meshed again without the limit";
-    if (retry(unlimited, "meshing: attempt with limited projections", note,
-              [&first](const MeshingReport& r) {
-                return !r.fellBackToInput &&
-                       (first.fellBackToInput || r.fullFallbacks < first.fullFallbacks);
-              }))
+    if (retry(unlimited, "without the projection limit", note, [&first](const MeshingReport& r) {
+          return !r.fellBackToInput &&
+                 (first.fellBackToInput || r.fullFallbacks < first.fullFallbacks);
+        }))
       result.report.projectionLimitDropped = true;
   }
   return result;
