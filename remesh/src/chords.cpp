@@ -198,6 +198,33 @@ ChordSet traceChords(const PatchMesh& mesh, std::vector<char>& isAnchor) {
     for (int v : fresh) traceFrom(v);
   }
 
+  // Phase 3b: a mirror image made an anchor in phase 3 can lie inside a chord traced before it;
+  // such chords split there (ShapeNet 5870d0ad at 50 proxies, seed 0: a border chord ran through
+  // such an anchor, the dual's border went through the anchor while the check expected the chord's
+  // points to be joined, and the whole output fell back to the input).
+  std::vector<Chord> pieces;
+  pieces.reserve(set.chords.size());
+  for (Chord& chord : set.chords) {
+    std::size_t from = 0;
+    auto cut = [&](std::size_t to) {
+      Chord piece;
+      piece.left = chord.left;
+      piece.right = chord.right;
+      piece.path.assign(chord.path.begin() + from, chord.path.begin() + to + 1);
+      for (std::size_t i = from; i <= to; ++i) piece.arc.push_back(chord.arc[i] - chord.arc[from]);
+      pieces.push_back(std::move(piece));
+      from = to;
+    };
+    for (std::size_t i = 1; i + 1 < chord.path.size(); ++i)
+      if (isAnchor[chord.path[i]]) cut(i);
+    if (from == 0) {
+      pieces.push_back(std::move(chord));
+    } else {
+      cut(chord.path.size() - 1);
+    }
+  }
+  set.chords = std::move(pieces);
+
   // Phase 4: the vertex -> chord maps and the end points.
   for (int c = 0; c < static_cast<int>(set.chords.size()); ++c) {
     Chord& chord = set.chords[c];

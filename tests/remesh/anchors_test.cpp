@@ -2,8 +2,10 @@
 #include "meshing_test_partition.h"
 #include "shapes.h"
 
+#include "symremesh/core/surface_mesh.h"
 #include "symremesh/remesh/anchors.h"
 #include "symremesh/remesh/chords.h"
+#include "symremesh/remesh/meshing.h"
 #include "symremesh/remesh/patch_mesh.h"
 
 #include <gtest/gtest.h>
@@ -218,6 +220,62 @@ TEST(Chords, EveryBoundaryLoopOfAPatchHasThreePoints) {
   }
   ASSERT_FALSE(pointsAroundPatch.empty());
   for (const auto& [patch, count] : pointsAroundPatch) EXPECT_GE(count, 3) << patch;
+}
+
+// Two squares, mirror images across x = 0: one a single patch, whose border is a cycle without
+// anchors, the other cut into two patches, whose border chords are traced from their junctions
+// first. The anchor the cycle gets has its mirror image on the other square's border, inside one
+// of those chords: that chord splits there, and no anchor lies inside a chord. Before, the dual's
+// border went through the anchor while the check expected the chord's ends joined (ShapeNet
+// 5870d0ad at 50 proxies, seed 0, fell back to the input).
+TEST(Chords, AMirrorAnchorAddedToACycleSplitsTheChordItLiesOn) {
+  IndexedMesh right = gridPatch(6);
+  for (Vec3& p : right.positions) p.x() += 1.0;
+  IndexedMesh left = right;
+  for (Vec3& p : left.positions) p.x() = -p.x();
+  for (auto& t : left.triangles) std::swap(t[1], t[2]);
+  Partition partition = clusteredPartition(combined(right, left), 2, kPlaneX);
+  const IndexedMesh split = toIndexedMesh(partition.split.mesh);
+  for (std::size_t f = 0; f < split.numFaces(); ++f) {
+    const auto& t = split.triangles[f];
+    const Vec3 centroid =
+        (split.positions[t[0]] + split.positions[t[1]] + split.positions[t[2]]) / 3.0;
+    const bool leftSide = centroid.x() < 0.0;
+    partition.faceProxy[f] = leftSide && centroid.y() > 0.5 ? 1 : 0;
+    partition.faceTransform[f] = leftSide ? 1 : 0;
+  }
+  const PatchMesh mesh = buildPatchMesh(partition);
+  ASSERT_EQ(mesh.patches.size(), 3u);
+  std::vector<char> isAnchor = findAnchorVertices(mesh, false);
+  int junctions = 0;
+  for (int v = 0; v < mesh.numVertices(); ++v) junctions += isAnchor[v];
+  ASSERT_EQ(junctions, 2) << "the cut meets the left square's border twice";
+  const ChordSet chords = traceChords(mesh, isAnchor);
+  int cycleAnchors = 0, mirrored = 0;
+  for (int v = 0; v < mesh.numVertices(); ++v) {
+    if (!isAnchor[v] || mesh.positions[v].x() < 0.0) continue;
+    cycleAnchors += 1;
+    const int m = mesh.vertexMirror[0][v];
+    ASSERT_GE(m, 0);
+    mirrored += isAnchor[m];
+  }
+  EXPECT_GE(cycleAnchors, 1);
+  EXPECT_EQ(mirrored, cycleAnchors);
+  std::size_t chordEdges = 0;
+  for (const Chord& chord : chords.chords) {
+    ASSERT_GE(chord.path.size(), 2u);
+    EXPECT_TRUE(isAnchor[chord.path.front()]);
+    EXPECT_TRUE(isAnchor[chord.path.back()]);
+    for (std::size_t i = 1; i + 1 < chord.path.size(); ++i)
+      EXPECT_FALSE(isAnchor[chord.path[i]]) << "anchor " << chord.path[i] << " inside a chord";
+    EXPECT_EQ(chord.arc.size(), chord.path.size());
+    EXPECT_EQ(chord.arc.front(), 0.0);
+    chordEdges += chord.path.size() - 1;
+  }
+  EXPECT_EQ(chordEdges, 4u * 6u * 2u + 6u) << "every border and patch boundary edge once";
+  const MeshingResult r = extractMesh(partition, MeshingOptions{});
+  EXPECT_TRUE(r.report.valid);
+  EXPECT_FALSE(r.report.fellBackToInput);
 }
 
 TEST(Chords, CorrespondingChordsGetMirroredSecondaryPoints) {
