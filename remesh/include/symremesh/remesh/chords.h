@@ -35,7 +35,9 @@ struct ChordSet {
 };
 
 // Traces the chords between anchors. A boundary cycle without anchors gets one (the vertex
-// farthest from the cycle's centroid, and its mirror images), which is why `isAnchor` is in-out.
+// farthest from the cycle's centroid, and its mirror images), which is why `isAnchor` is in-out;
+// a chord traced before that has such a mirror image inside splits there, so no chord has an
+// anchor inside.
 ChordSet traceChords(const PatchMesh& mesh, std::vector<char>& isAnchor);
 
 // Pairs chords whose endpoints correspond and whose patches reflect onto each other; their points
