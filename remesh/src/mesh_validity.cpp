@@ -12,6 +12,7 @@
 #include "symremesh/remesh/face_intersections.h"
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <cmath>
@@ -250,6 +251,13 @@ ValidityCheck checkDualMesh(const PatchMesh& mesh, const ChordSet& chords, const
     check.selfIntersections = static_cast<int>(pairs.size());
     std::set<int> crossing;
     for (const auto& [f, g] : pairs) {
+      Vec3 lo = points.points[dual.faces[f][0]].position, hi = lo;
+      for (const int face : {f, g})
+        for (const int v : dual.faces[face]) {
+          lo = lo.cwiseMin(points.points[v].position);
+          hi = hi.cwiseMax(points.points[v].position);
+        }
+      check.intersectionBoxes.push_back({lo, hi});
       badFace[f] = badFace[g] = 1;
       check.intersectingFaces.push_back(dual.faceSource[f]);
       check.intersectingFaces.push_back(dual.faceSource[g]);
@@ -309,8 +317,36 @@ std::vector<int> geometricDefectPoints(const MeshPoints& points, const DualMesh&
   return {bad.begin(), bad.end()};
 }
 
-bool selfIntersects(const SurfaceMesh& mesh) {
-  return CGAL::Polygon_mesh_processing::does_self_intersect<CGAL::Parallel_if_available_tag>(mesh);
+bool selfIntersectsNear(const SurfaceMesh& mesh, const std::vector<std::array<Vec3, 2>>& regions,
+                        double margin) {
+  if (regions.empty()) return false;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, SurfaceMesh::Face_index,
+                                                        CGAL::Box_intersection_d::ID_EXPLICIT>;
+  std::vector<Box> faceBoxes;
+  faceBoxes.reserve(mesh.number_of_faces());
+  for (const auto f : mesh.faces()) {
+    CGAL::Bbox_3 box;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      box += mesh.point(v).bbox();
+    faceBoxes.emplace_back(box, f);
+  }
+  std::vector<Box> regionBoxes;
+  regionBoxes.reserve(regions.size());
+  for (const auto& [lo, hi] : regions) {
+    regionBoxes.emplace_back(CGAL::Bbox_3(lo.x() - margin, lo.y() - margin, lo.z() - margin,
+                                          hi.x() + margin, hi.y() + margin, hi.z() + margin),
+                             SurfaceMesh::Face_index());
+  }
+  std::vector<char> near(mesh.number_of_faces(), 0);
+  CGAL::box_intersection_d(faceBoxes.begin(), faceBoxes.end(), regionBoxes.begin(),
+                           regionBoxes.end(),
+                           [&](const Box& face, const Box&) { near[face.info()] = 1; });
+  std::vector<SurfaceMesh::Face_index> faces;
+  for (const auto f : mesh.faces())
+    if (near[f]) faces.push_back(f);
+  return faces.size() >= 2 &&
+         CGAL::Polygon_mesh_processing::does_self_intersect<CGAL::Parallel_if_available_tag>(faces,
+                                                                                             mesh);
 }
 
 int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, DualMesh& dual) {

@@ -29,6 +29,9 @@ constexpr int kDeviationRounds = 8;  // refinement rounds spent on lost features
 constexpr int kEdgeRemovalAttempts = 4;  // edge removals tried, freezing what broke the last one
 constexpr int kFallbackDominance = 20;   // repair points per placed point that make the output a
                                          // fallback (the retry without the projection limit)
+// Input faces this close (x diagonal) to an output self-intersection are tested for their own: an
+// output triangle lies within the approximation error of the faces it replaces.
+constexpr double kInputIntersectionMargin = 0.02;
 
 SurfaceMesh outputMesh(const MeshPoints& points, const DualMesh& dual) {
   IndexedMesh out;
@@ -150,7 +153,6 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
   RepairState repair;
   DualMesh dual;
   bool checkIntersections = options.checkSelfIntersections;
-  bool inputChecked = false;
   // A follower that breaks while its lead does not stops copying the lead.
   std::vector<char> replayAllowed(mesh.patches.size(), 1);
   std::optional<std::pair<MeshPoints, DualMesh>> lastValid;  // valid but for lost features
@@ -186,14 +188,16 @@ MeshingResult meshOnce(const Partition& partition, const MeshingOptions& options
     if (round == 0) {
       report.notes.push_back("dual triangulation needed repair: " + check.summary());
     }
-    // Checked at the first self-intersecting round: repairs made before it (points off the mirror
-    // image, teapot: 236 in two rounds) would break the symmetry for nothing.
-    if (check.selfIntersections > 0 && !inputChecked) {
-      inputChecked = true;
-      report.inputSelfIntersects = selfIntersects(partition.split.mesh);
-    }
-    if (check.selfIntersections > 0 && report.inputSelfIntersects) {
-      report.notes.push_back("the input self-intersects: self-intersections of the output are not repaired");
+    // Checked at every self-intersecting round, near the intersecting triangles only: repairs of
+    // intersections the input has too (points off the mirror image, teapot: 236 in two rounds)
+    // would break the symmetry for nothing.
+    if (check.selfIntersections > 0 &&
+        selfIntersectsNear(partition.split.mesh, check.intersectionBoxes,
+                           kInputIntersectionMargin * mesh.diagonal)) {
+      report.inputSelfIntersects = true;
+      report.notes.push_back(
+          "the input self-intersects where the output does: self-intersections of the output are "
+          "not repaired");
       checkIntersections = false;
       continue;
     }

@@ -14,6 +14,7 @@
 
 #include "symremesh/remesh/triangulate.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct ValidityCheck {
   std::vector<int> intersectingPoints;  // points of intersecting faces, sorted
   std::vector<int> foldFaces;  // per fold, the mesh face of each patch that carried it
   std::vector<int> intersectingFaces;  // the mesh faces that produced intersecting triangles
+  std::vector<std::array<Vec3, 2>> intersectionBoxes;  // per intersecting pair, its box (min, max)
 
   bool valid() const {
     return nonManifoldEdges == 0 && nonManifoldVertices == 0 && wrongBorderEdges == 0 &&
@@ -64,9 +66,12 @@ std::vector<int> geometricDefectPoints(const MeshPoints& points, const DualMesh&
 // number of collapses.
 int collapseDegenerateFaces(const PatchMesh& mesh, const MeshPoints& points, DualMesh& dual);
 
-// Whether a mesh has intersecting faces (CGAL PMP); used to excuse an output whose input already
-// self-intersects.
-bool selfIntersects(const SurfaceMesh& mesh);
+// Whether faces of `mesh` near the boxes `regions` (min, max corners; a face is near when its box
+// meets a region grown by `margin` on every side) intersect each other (CGAL PMP's test on those
+// faces alone): used to excuse the self-intersections of an output where its input already has
+// some, without testing the whole input.
+bool selfIntersectsNear(const SurfaceMesh& mesh, const std::vector<std::array<Vec3, 2>>& regions,
+                        double margin);
 
 // Per-patch repair state: how often each patch broke.
 struct RepairState {

@@ -98,8 +98,8 @@ struct MeshingReport {
   int repairRounds = 0;            // rounds of check + repair until the output was valid
   int fullFallbacks = 0;           // patches that fell back to all their vertices
   VertexFitReport fit;             // the vertex fit's steps, groups and objective before/after
-  bool inputSelfIntersects = false;  // found when output self-intersections persisted; then
-                                     // they are not repaired (the output cannot do better)
+  bool inputSelfIntersects = false;  // the input self-intersects near an output self-intersection;
+                                     // then they are not repaired (the output cannot do better)
   bool fellBackToInput = false;    // the repair did not converge: the output is the (split) input
   bool valid = false;              // 2-manifold, oriented, no degenerate faces, (checked) no
                                    // self-intersections, input topology per component
