@@ -540,8 +540,30 @@ struct VsaPartitioner::Impl {
     const FaceBuckets buckets = bucketFaces(part.faceProxy, numProxies());
     refitProxies(*metric, buckets, part.faceTransform, part.proxies);
     computeSeeds(buckets);
+    reseedAnEmptyProxy(buckets);
     part.energy = totalError(part.proxies);
     return part.energy;
+  }
+
+  // A proxy the flood left without a face has no seed for the next one: one such proxy per flood
+  // restarts at the worst face of the worst region, as teleportation places a proxy (a mirror
+  // patch's twin seed can take an empty proxy's only seed face: ShapeNet df67f38c, 11
+  // components, at 12 proxies kept 2 proxies empty through every iteration).
+  void reseedAnEmptyProxy(const FaceBuckets& buckets) {
+    int empty = -1;
+    for (int p = 0; p < numProxies() && empty < 0; ++p)
+      if (buckets.begin(p) == buckets.end(p)) empty = p;
+    if (empty < 0) return;
+    const std::vector<int> worst = worstFaces(buckets);
+    int worstProxy = -1;
+    for (int p = 0; p < numProxies(); ++p)
+      if (worst[p] >= 0 &&
+          (worstProxy < 0 || part.proxies[p].error > part.proxies[worstProxy].error))
+        worstProxy = p;
+    if (worstProxy < 0) return;
+    const int f = worst[worstProxy];
+    part.proxies[empty] = proxyAtFace(f, preferred[f]);
+    seeds.push_back({f, empty, preferred[f]});
   }
 
   Proxy proxyAtFace(int f, int t) const {

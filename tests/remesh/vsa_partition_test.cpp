@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace symremesh {
@@ -199,6 +200,46 @@ TEST(VsaPartition, SymmetricBlobUnderARigidMotion) {
   expectValidPartition(r.partition, 0.002);
   const MirrorConsistency c = mirrorConsistency(r.partition);
   EXPECT_GE(c.mirroredProxyArea, 0.95) << c.mirroredFaceArea;
+}
+
+// Mirror pairs of tetrahedra: a proxy seeded in one is a symmetric proxy whose twin seed takes
+// the mirror face, and when that face is the seed of the proxy of the mirror component, that
+// proxy used to be left without faces, hence without a seed, for good (6 of 8 seeds kept 1 … 3
+// proxies empty, at 12 and at 16 proxies; ShapeNet df67f38c at 12 proxies 2). It restarts in the
+// worst region instead.
+TEST(VsaPartition, NoProxyStaysEmptyWhereTwinSeedsTakeSeedFaces) {
+  IndexedMesh tets;
+  const std::array<Vec3, 4> corners{Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1),
+                                    Vec3(-1, -1, 1)};
+  const std::array<std::array<int, 3>, 4> sides{{{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}};
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 center(2.0 + 0.6 * k, std::sin(1.7 * k), std::cos(2.3 * k));
+    const double size = 0.2 + 0.05 * k;
+    for (const double side : {1.0, -1.0}) {  // the tetrahedron and its mirror image in x = 0
+      const int base = static_cast<int>(tets.positions.size());
+      for (const Vec3& c : corners) {
+        const Vec3 p = center + size * c;
+        tets.positions.emplace_back(side * p.x(), p.y(), p.z());
+      }
+      for (const auto& t : sides)
+        tets.triangles.push_back(side > 0
+                                     ? std::array<int, 3>{base + t[0], base + t[1], base + t[2]}
+                                     : std::array<int, 3>{base + t[0], base + t[2], base + t[1]});
+    }
+  }
+  const SurfaceMesh mesh = toSurfaceMesh(tets);
+  for (const int proxies : {12, 16}) {
+    for (std::uint64_t seed = 0; seed < 8; ++seed) {
+      SCOPED_TRACE(testing::Message() << proxies << " proxies, seed " << seed);
+      PartitionOptions o = withProxies(proxies);
+      o.seed = seed;
+      const PartitionResult r = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, o);
+      expectValidPartition(r.partition, 0.002);
+      std::vector<int> faces(r.partition.proxies.size(), 0);
+      for (const int p : r.partition.faceProxy) ++faces[p];
+      EXPECT_EQ(std::count(faces.begin(), faces.end(), 0), 0);
+    }
+  }
 }
 
 // Over an exact mirror image the partition is one too: every face is mirrored, for every seed, also
