@@ -555,15 +555,21 @@ struct VsaPartitioner::Impl {
       if (buckets.begin(p) == buckets.end(p)) empty = p;
     if (empty < 0) return;
     const std::vector<int> worst = worstFaces(buckets);
+    const int worstProxy = worstRegion(worst);
+    if (worstProxy < 0) return;
+    const int f = worst[worstProxy];
+    part.proxies[empty] = proxyAtFace(f, preferred[f]);
+    seeds.push_back({f, empty, preferred[f]});
+  }
+
+  // The proxy of largest error among those with a face to spare (worst[p] >= 0), or -1.
+  int worstRegion(const std::vector<int>& worst) const {
     int worstProxy = -1;
     for (int p = 0; p < numProxies(); ++p)
       if (worst[p] >= 0 &&
           (worstProxy < 0 || part.proxies[p].error > part.proxies[worstProxy].error))
         worstProxy = p;
-    if (worstProxy < 0) return;
-    const int f = worst[worstProxy];
-    part.proxies[empty] = proxyAtFace(f, preferred[f]);
-    seeds.push_back({f, empty, preferred[f]});
+    return worstProxy;
   }
 
   Proxy proxyAtFace(int f, int t) const {
@@ -762,10 +768,7 @@ struct VsaPartitioner::Impl {
 
     // Phase 4: the worst region (the largest error with a face to spare).
     const std::vector<int> worst = worstFaces(buckets);
-    int worstProxy = -1;
-    for (int p = 0; p < numP; ++p)
-      if (worst[p] >= 0 && (worstProxy < 0 || part.proxies[p].error > part.proxies[worstProxy].error))
-        worstProxy = p;
+    const int worstProxy = worstRegion(worst);
     if (worstProxy < 0) return false;
 
     // Phase 5: the cheapest merge of two adjacent proxies (neither the worst): every transform
