@@ -234,10 +234,8 @@ TEST(VsaPartition, NoProxyStaysEmptyWhereTwinSeedsTakeSeedFaces) {
       PartitionOptions o = withProxies(proxies);
       o.seed = seed;
       const PartitionResult r = partitionSurface(mesh, {userPlane(Plane(Vec3::UnitX(), 0.0))}, o);
-      expectValidPartition(r.partition, 0.002);
-      std::vector<int> faces(r.partition.proxies.size(), 0);
-      for (const int p : r.partition.faceProxy) ++faces[p];
-      EXPECT_EQ(std::count(faces.begin(), faces.end(), 0), 0);
+      EXPECT_EQ(r.partition.proxies.size(), static_cast<std::size_t>(proxies));
+      expectValidPartition(r.partition, 0.002);  // every proxy owns a face
     }
   }
 }
