@@ -1,10 +1,12 @@
 // Soup → 2-manifold oriented Surface_mesh. Phases: weld (spatial hash, tolerance relative to the
-// diagonal), drop degenerate and duplicate faces and two-faced flaps, orient and split non-manifold
+// diagonal, in lexicographic order of the positions), drop degenerate faces, sort the faces along a
+// Morton curve, drop duplicate faces and two-faced flaps, orient and split non-manifold
 // simplices (CGAL Polygon_mesh_processing::orient_polygon_soup), build the mesh, orient closed
 // components outward.
 #include "symremesh/pipeline/repair.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/core/morton.h"
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -14,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -125,14 +128,33 @@ std::vector<std::array<int, 3>> dropDuplicatesAndFlaps(const std::vector<std::ar
   return out;
 }
 
-// Maps every vertex to a representative within `tol` (first come, first served, deterministic).
-std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, const Vec3& origin) {
+// The vertices in lexicographic order of their positions (x, then y, then z; equal positions by
+// index): the order the weld visits them in, so that its clusters and representatives depend on
+// the positions alone, not on the order the file lists them in.
+std::vector<int> lexicographicOrder(const std::vector<Vec3>& pts) {
+  std::vector<int> order(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const Vec3& p = pts[a];
+    const Vec3& q = pts[b];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  });
+  return order;
+}
+
+// Maps every vertex to a representative within `tol`, visiting them in `order` (first come, first
+// served: the representative is the first of its cluster in that order).
+std::vector<int> weldVertices(const std::vector<Vec3>& pts, const std::vector<int>& order,
+                              double tol, const Vec3& origin) {
   std::vector<int> rep(pts.size());
   if (tol <= 0.0) {
     std::map<std::array<double, 3>, int> exact;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      auto [it, inserted] = exact.emplace(std::array<double, 3>{pts[i].x(), pts[i].y(), pts[i].z()},
-                                          static_cast<int>(i));
+    for (int i : order) {
+      auto [it, inserted] =
+          exact.emplace(std::array<double, 3>{pts[i].x(), pts[i].y(), pts[i].z()}, i);
       rep[i] = it->second;
     }
     return rep;
@@ -140,7 +162,7 @@ std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, const Ve
   std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> cells;
   cells.reserve(pts.size());
   const double tol2 = tol * tol;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
+  for (int i : order) {
     const Vec3 q = (pts[i] - origin) / tol;
     const std::array<long long, 3> c{static_cast<long long>(std::floor(q.x())),
                                      static_cast<long long>(std::floor(q.y())),
@@ -161,11 +183,44 @@ std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, const Ve
     if (found >= 0) {
       rep[i] = found;
     } else {
-      rep[i] = static_cast<int>(i);
-      cells[c].push_back(static_cast<int>(i));
+      rep[i] = i;
+      cells[c].push_back(i);
     }
   }
   return rep;
+}
+
+// Sorts the faces (vertex indices into `pts`) into an order that depends on the geometry alone: by
+// the Morton code of the centroid (a space-filling curve: faces near each other on the surface
+// are mostly near in the order, which the partition's flood and the nearest-face queries read
+// in), then by the vertices' ranks; each face is first rotated to start at its vertex of lowest
+// rank, its orientation kept. With `rank` from the positions, a file whose faces or vertices are
+// listed in another order repairs to the same mesh.
+void sortFacesCanonically(std::vector<std::array<int, 3>>& faces, const std::vector<Vec3>& pts,
+                          const std::vector<int>& rank) {
+  std::vector<Vec3> centroids(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    std::array<int, 3>& t = faces[f];
+    const auto lowest =
+        std::min_element(t.begin(), t.end(), [&](int a, int b) { return rank[a] < rank[b]; });
+    std::rotate(t.begin(), lowest, t.end());
+    centroids[f] = (pts[t[0]] + pts[t[1]] + pts[t[2]]) / 3.0;
+  }
+  const std::vector<std::uint64_t> codes = mortonCodes(centroids);
+  struct Keyed {
+    std::uint64_t code;
+    std::array<int, 3> ranks;
+    std::array<int, 3> face;
+  };
+  std::vector<Keyed> keyed(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::array<int, 3>& t = faces[f];
+    keyed[f] = {codes[f], {rank[t[0]], rank[t[1]], rank[t[2]]}, t};
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return a.code != b.code ? a.code < b.code : a.ranks < b.ranks;
+  });
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = keyed[f].face;
 }
 
 }  // namespace
@@ -209,11 +264,14 @@ RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
   if (!(diag > 0.0) || !std::isfinite(diag)) {
     throw InputError("all faces are degenerate (the mesh has zero extent)");
   }
-  const std::vector<int> rep = weldVertices(soup.positions, options.weldTolerance * diag, box.min);
+  const std::vector<int> order = lexicographicOrder(soup.positions);
+  const std::vector<int> rep =
+      weldVertices(soup.positions, order, options.weldTolerance * diag, box.min);
   for (std::size_t i = 0; i < rep.size(); ++i) report.weldedVertices += rep[i] != static_cast<int>(i);
 
-  // 2. Drop degenerate faces (repeated vertex or no area relative to the longest edge) and
-  //    duplicates (same vertex set, either orientation).
+  // 2. Drop degenerate faces (repeated vertex or no area relative to the longest edge); sort the
+  //    rest canonically; drop duplicates (same vertex set, either orientation: the first in that
+  //    order stays) and flaps. The vertices are then numbered in the order the faces use them.
   std::vector<std::array<int, 3>> kept;
   kept.reserve(soup.numFaces());
   for (const auto& t0 : soup.triangles) {
@@ -232,6 +290,9 @@ RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
     }
     kept.push_back(t);
   }
+  std::vector<int> rank(soup.numVertices());
+  for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<int>(i);
+  sortFacesCanonically(kept, soup.positions, rank);
   const std::vector<std::array<int, 3>> faces = dropDuplicatesAndFlaps(kept, report);
   if (faces.empty()) throw InputError("all faces are degenerate");
 

@@ -8,9 +8,12 @@
 
 #include <sys/wait.h>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <random>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -420,4 +423,48 @@ TEST_F(Cli, MirrorToleranceReachesThePartitionAndTheReport) {
       2);
   EXPECT_EQ(
       run("remesh " + path("box.obj") + " -o " + path("o.ply") + " --mirror-tolerance -1").code, 2);
+}
+
+// The output depends on the input's geometry, not on the order its file lists it in: the mask with
+// its vertices renumbered, its faces shuffled and their vertex lists rotated remeshes to the same
+// bytes (the repair sorts the faces canonically; every later stage is deterministic).
+TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
+  ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.obj")).code, 0);
+  std::vector<std::string> vertices;
+  std::vector<std::array<int, 3>> faces;
+  std::istringstream in(slurp(path("m.obj")));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("v ", 0) == 0) vertices.push_back(line);
+    if (line.rfind("f ", 0) == 0) {
+      std::istringstream f(line.substr(2));
+      std::array<int, 3> t{};
+      f >> t[0] >> t[1] >> t[2];
+      faces.push_back(t);
+    }
+  }
+  ASSERT_GT(faces.size(), 3000u);
+  std::mt19937 rng(7);
+  std::vector<int> newIndex(vertices.size());
+  std::iota(newIndex.begin(), newIndex.end(), 0);
+  std::shuffle(newIndex.begin(), newIndex.end(), rng);
+  std::vector<std::string> shuffledVertices(vertices.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v) shuffledVertices[newIndex[v]] = vertices[v];
+  std::shuffle(faces.begin(), faces.end(), rng);
+  std::ostringstream out;
+  for (const std::string& v : shuffledVertices) out << v << "\n";
+  for (const auto& t : faces) {
+    const int r = static_cast<int>(rng() % 3);
+    out << "f";
+    for (int k = 0; k < 3; ++k) out << " " << newIndex[t[(r + k) % 3] - 1] + 1;
+    out << "\n";
+  }
+  write("s.obj", out.str());
+  for (const char* name : {"m", "s"}) {
+    const Outcome o = run(std::string("--quiet run ") + path(std::string(name) + ".obj") + " -o " +
+                          path(std::string(name) + "_out.obj") + " --proxies 30");
+    ASSERT_EQ(o.code, 0) << o.err;
+  }
+  const std::string a = slurp(path("m_out.obj")), b = slurp(path("s_out.obj"));
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b);
 }

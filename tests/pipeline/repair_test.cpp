@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <numeric>
+#include <random>
 
 using namespace symremesh;
 
@@ -171,4 +173,67 @@ TEST(Repair, ShapeNetSoupsBecomeManifold) {
     ++files;
   }
   EXPECT_GT(files, 0);
+}
+
+namespace {
+
+// `mesh` with its vertices renumbered, its faces shuffled and each face's vertex list rotated
+// (orientation kept), from `seed`.
+IndexedMesh reordered(const IndexedMesh& mesh, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::vector<int> newIndex(mesh.numVertices());
+  std::iota(newIndex.begin(), newIndex.end(), 0);
+  std::shuffle(newIndex.begin(), newIndex.end(), rng);
+  IndexedMesh out;
+  out.positions.resize(mesh.numVertices());
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v)
+    out.positions[newIndex[v]] = mesh.positions[v];
+  for (const auto& t : mesh.triangles) {
+    const int r = static_cast<int>(rng() % 3);
+    out.triangles.push_back({newIndex[t[r]], newIndex[t[(r + 1) % 3]], newIndex[t[(r + 2) % 3]]});
+  }
+  std::shuffle(out.triangles.begin(), out.triangles.end(), rng);
+  return out;
+}
+
+double meanCentroidStep(const IndexedMesh& mesh) {
+  auto centroid = [&](std::size_t f) {
+    const auto& t = mesh.triangles[f];
+    return (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+  };
+  double total = 0.0;
+  for (std::size_t f = 1; f < mesh.numFaces(); ++f) total += (centroid(f) - centroid(f - 1)).norm();
+  return total / static_cast<double>(mesh.numFaces() - 1);
+}
+
+}  // namespace
+
+// The repaired mesh depends on the geometry alone: the same vertices and faces in the same order
+// whatever order the file lists them in (so every later stage gives the same output), with the
+// faces along a Morton curve, near each other in the order where they are near on the surface.
+TEST(Repair, TheOrderOfTheFileDoesNotChangeTheRepairedMesh) {
+  // A soup with welds (the copies of a vertex up to 1e-9 apart), a duplicate face, a reversed copy
+  // and two components.
+  test::RigidMotion aside;
+  aside.translation = Vec3(3.0, 0.0, 0.0);
+  IndexedMesh soup =
+      toSoup(test::combined(test::icosphere(3), test::transformed(test::torus(24, 8), aside)));
+  for (std::size_t v = 1; v < soup.numVertices(); v += 2)
+    soup.positions[v] += Vec3(1e-9, -1e-9, 0.0);
+  soup.triangles.push_back(soup.triangles[5]);
+  const auto t = soup.triangles[40];
+  soup.triangles.push_back({t[0], t[2], t[1]});
+  const IndexedMesh a = toIndexedMesh(repairMesh(soup).mesh);
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(seed);
+    const IndexedMesh shuffled = reordered(soup, seed);
+    const RepairResult r = repairMesh(shuffled);
+    const IndexedMesh b = toIndexedMesh(r.mesh);
+    ASSERT_EQ(a.numVertices(), b.numVertices());
+    ASSERT_EQ(a.numFaces(), b.numFaces());
+    EXPECT_TRUE(a.positions == b.positions);
+    EXPECT_TRUE(a.triangles == b.triangles);
+    EXPECT_EQ(r.report.duplicateFaces, 2);
+    EXPECT_LT(meanCentroidStep(b), 0.2 * meanCentroidStep(shuffled));
+  }
 }

@@ -497,32 +497,40 @@ TEST(RemeshSurface, NoFeatureIsLostOnTheBunny) {
 }
 
 // Spot is a mirror image to 2.9e-5 of its diagonal, vertex for vertex on most of it. At 50
-// proxies, seed 1, with its plane as `remesh --planes` gives it, the repair reverts the points of 7
-// self-intersecting faces onto their vertices; those pairs used to split, and the fit then moved
+// proxies with its plane as `remesh --planes` gives it, the repair reverts the points of
+// self-intersecting faces onto their vertices at some seeds (seed 1 had 7 such faces before the
+// repair sorted the faces along a Morton curve); those pairs used to split, and the fit then moved
 // them apart (symmetry error 3.3e-5, 7.6e-4 at the worst vertex). Now they stay pairs and the
-// output is an exact mirror image, within the proxies that pair too.
+// output is an exact mirror image, within the proxies that pair too, at every seed.
 TEST(RemeshSurface, SpotStaysAMirrorImageThroughTheSelfIntersectionRepair) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "spot.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
   SymmetryPlane plane;  // `symremesh detect --max-planes 1` on spot.obj
   plane.plane = Plane(Vec3(0.9999999999886774, -4.682187331702432e-06, -8.499821943080098e-07),
                       -5.773343804020721e-06);
-  RemeshOptions options;
-  options.partition.proxies = 50;
-  options.partition.seed = 1;
-  const RemeshResult r = remeshSurface(repaired.mesh, {plane}, options);
-  ASSERT_TRUE(r.meshing.valid);
-  ASSERT_FALSE(r.meshing.notes.empty());
-  EXPECT_NE(r.meshing.notes.front().find(" self-intersections"), std::string::npos);
-  EXPECT_EQ(r.meshing.notes.front().find(" 0 self-intersections"), std::string::npos);
-  const IndexedMesh output = toIndexedMesh(r.mesh);
-  std::vector<char> paired(output.numFaces(), 0);
-  for (std::size_t f = 0; f < paired.size(); ++f) paired[f] = r.facePairedPlanes[f] & 1;
-  const EvaluateResult e =
-      evaluate(toIndexedMesh(repaired.mesh), output, {plane.plane}, fastEvaluation(), {paired});
-  EXPECT_LE(e.symmetryErrorResult[0], 1e-12);
-  ASSERT_TRUE(e.symmetryErrorSelected[0].has_value());
-  EXPECT_LE(e.symmetryErrorSelected[0]->max, 1e-12);
+  int repairedIntersections = 0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    RemeshOptions options;
+    options.partition.proxies = 50;
+    options.partition.seed = seed;
+    const RemeshResult r = remeshSurface(repaired.mesh, {plane}, options);
+    ASSERT_TRUE(r.meshing.valid);
+    if (!r.meshing.notes.empty() &&
+        r.meshing.notes.front().find(" self-intersections") != std::string::npos &&
+        r.meshing.notes.front().find(" 0 self-intersections") == std::string::npos) {
+      ++repairedIntersections;
+    }
+    const IndexedMesh output = toIndexedMesh(r.mesh);
+    std::vector<char> paired(output.numFaces(), 0);
+    for (std::size_t f = 0; f < paired.size(); ++f) paired[f] = r.facePairedPlanes[f] & 1;
+    const EvaluateResult e =
+        evaluate(toIndexedMesh(repaired.mesh), output, {plane.plane}, fastEvaluation(), {paired});
+    EXPECT_LE(e.symmetryErrorResult[0], 1e-12);
+    ASSERT_TRUE(e.symmetryErrorSelected[0].has_value());
+    EXPECT_LE(e.symmetryErrorSelected[0]->max, 1e-12);
+  }
+  EXPECT_GT(repairedIntersections, 0);  // the case this test is about occurs
 }
 
 // At 50 proxies and each seed: a valid output, every anchor paired, an exact mirror image in the

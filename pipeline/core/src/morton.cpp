@@ -21,7 +21,7 @@ std::uint64_t spreadBits(std::uint64_t x) {
 
 }  // namespace
 
-std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
+std::vector<std::uint64_t> mortonCodes(const std::vector<Vec3>& points) {
   BoundingBox box;
   bool first = true;
   for (const Vec3& p : points) {
@@ -31,7 +31,7 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
     box.max = box.max.cwiseMax(p);
   }
   const Vec3 extent = box.extent();
-  std::vector<std::pair<std::uint64_t, int>> keyed(points.size());
+  std::vector<std::uint64_t> codes(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::uint64_t code = 0;
     for (int a = 0; a < 3; ++a) {
@@ -39,8 +39,15 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
       const double scaled = u >= 0.0 ? std::min(u, 1.0) * 2097151.0 : 0.0;  // NaN -> 0
       code |= spreadBits(static_cast<std::uint64_t>(scaled)) << a;
     }
-    keyed[i] = {code, static_cast<int>(i)};
+    codes[i] = code;
   }
+  return codes;
+}
+
+std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
+  const std::vector<std::uint64_t> codes = mortonCodes(points);
+  std::vector<std::pair<std::uint64_t, int>> keyed(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) keyed[i] = {codes[i], static_cast<int>(i)};
   std::sort(keyed.begin(), keyed.end());
   std::vector<int> order(points.size());
   for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
