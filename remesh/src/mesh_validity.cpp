@@ -630,12 +630,18 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
         state.full[patch] = 1;
         state.fullFallbacks += 1;
       }
+      const int pointsBefore = points.size();
       for (std::size_t i = 0; i < free; i += stride) addInterior(patch, flooded[patch][i]);
       for (int c : chordsOf[patch]) {
         const int length = static_cast<int>(chords.chords[c].path.size());
         const int step = static_cast<int>(std::min<std::size_t>(stride, length));
         for (int i = step; i + 1 < length; i += step) insertChordPoint(mesh, chords, points, c, i);
       }
+      // Every vertex was a point already (a degenerate triangle of two anchors and a chord point
+      // that their projections made collinear: ShapeNet c327cc50 at 100 proxies, seed 1, fell
+      // back to the input): back to the input positions at once, as below.
+      if (points.size() == pointsBefore)
+        for (int p : check.badPoints) revertToVertex(p);
       continue;
     }
     if (refined[patch] && level < 3) continue;  // refined where it broke: check that first

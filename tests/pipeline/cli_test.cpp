@@ -15,6 +15,7 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -264,13 +265,20 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
 // ShapeNet soups with many components whose simplification once fell back to the input (an
 // island patch without interior vertices inside an annulus, mirrored points pulled off the
 // surface): `run` at 100 proxies gives a simplified valid mesh.
+// c327cc50 at seed 1: a degenerate triangle of two anchors and a chord point in a patch whose
+// every vertex was already a point fell back to the input until such points went back to their
+// vertices at once.
 TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
   if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
-  for (const char* name : {"c327cc501312d1bab9492d4f3d8bee7c.obj", "442283366e5b20c7a136444fdcc3f2b1.obj"}) {
+  const std::pair<const char*, int> cases[] = {{"c327cc501312d1bab9492d4f3d8bee7c.obj", 0},
+                                               {"c327cc501312d1bab9492d4f3d8bee7c.obj", 1},
+                                               {"442283366e5b20c7a136444fdcc3f2b1.obj", 0}};
+  for (const auto& [name, seed] : cases) {
     SYMREMESH_REQUIRE_SHARED_MESH(soup, std::string("shapenet/") + name);
-    SCOPED_TRACE(name);
-    const Outcome o = run("--quiet run " + soup + " -o " + path("soup.ply") + " --proxies 100 --force --report " +
-                          path("soup.json"));
+    SCOPED_TRACE(testing::Message() << name << " seed " << seed);
+    const Outcome o =
+        run("--quiet run " + soup + " -o " + path("soup.ply") + " --proxies 100 --seed " +
+            std::to_string(seed) + " --force --report " + path("soup.json"));
     ASSERT_EQ(o.code, 0) << o.err;
     const auto report = nlohmann::json::parse(slurp(path("soup.json")));
     EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
