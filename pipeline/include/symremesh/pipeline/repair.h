@@ -2,7 +2,9 @@
 // Surface_mesh. Welds duplicated vertices, drops degenerate and duplicate faces, orients every
 // component consistently (closed components outward), splits non-manifold edges and vertices, and
 // keeps every component. Tolerances are relative to the bounding-box diagonal, so 1e12 and 1e-9
-// scales behave alike.
+// scales behave alike. The result depends on the geometry alone: the faces come out along a
+// Morton curve of their centroids and the vertices in the order the faces use them, whatever order
+// the soup lists them in.
 #pragma once
 
 #include "symremesh/core/surface_mesh.h"
