@@ -612,12 +612,7 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
     if (!badPatch[patch] || moved[patch]) continue;
     const int level = ++state.level[patch];
     state.retriangulated += 1;
-    if (state.full[patch]) {
-      // Phase 4: geometry still broken with every vertex a point: back to the input positions.
-      for (int p : check.badPoints) revertToVertex(p);
-      continue;
-    }
-    if (level > kFallbackLevel) {
+    if (!state.full[patch] && level > kFallbackLevel) {
       // Phase 3: fall back to more and more of the patch's vertices: every s-th of its free
       // vertices and chord vertices, for kFallbackPoints x 4^j new points at the j-th fallback,
       // up to all of them (its input triangles). A defect the local points did not mend can
@@ -637,11 +632,14 @@ int repairAtDefects(const PatchMesh& mesh, const VertexLabels& labels, const Val
         const int step = static_cast<int>(std::min<std::size_t>(stride, length));
         for (int i = step; i + 1 < length; i += step) insertChordPoint(mesh, chords, points, c, i);
       }
-      // Every vertex was a point already (a degenerate triangle of two anchors and a chord point
-      // that their projections made collinear: ShapeNet c327cc50 at 100 proxies, seed 1, fell
-      // back to the input): back to the input positions at once, as below.
-      if (points.size() == pointsBefore)
-        for (int p : check.badPoints) revertToVertex(p);
+      // A fallback that found every vertex a point already goes on to Phase 4 at once (a
+      // degenerate triangle of two anchors and a chord point that their projections made
+      // collinear: ShapeNet c327cc50 at 100 proxies, seed 1, fell back to the input).
+      if (points.size() > pointsBefore) continue;
+    }
+    if (state.full[patch]) {
+      // Phase 4: geometry still broken with every vertex a point: back to the input positions.
+      for (int p : check.badPoints) revertToVertex(p);
       continue;
     }
     if (refined[patch] && level < 3) continue;  // refined where it broke: check that first

@@ -1,5 +1,6 @@
 // The `symremesh` executable as a user meets it: exit codes, one-line messages, nothing written on
 // failure, existing files never clobbered, and a real end-to-end run with its report.
+#include "shapes.h"
 #include "symmetry_shapes.h"
 #include "test_paths.h"
 
@@ -8,12 +9,11 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
-#include <random>
 #include <sstream>
 #include <utility>
 
@@ -438,34 +438,28 @@ TEST_F(Cli, MirrorToleranceReachesThePartitionAndTheReport) {
 // bytes (the repair sorts the faces canonically; every later stage is deterministic).
 TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.obj")).code, 0);
-  std::vector<std::string> vertices;
-  std::vector<std::array<int, 3>> faces;
+  symremesh::IndexedMesh mesh;
   std::istringstream in(slurp(path("m.obj")));
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("v ", 0) == 0) vertices.push_back(line);
-    if (line.rfind("f ", 0) == 0) {
-      std::istringstream f(line.substr(2));
+    std::istringstream fields(line.substr(std::min<std::size_t>(2, line.size())));
+    if (line.rfind("v ", 0) == 0) {
+      double x = 0, y = 0, z = 0;
+      fields >> x >> y >> z;
+      mesh.positions.emplace_back(x, y, z);
+    } else if (line.rfind("f ", 0) == 0) {
       std::array<int, 3> t{};
-      f >> t[0] >> t[1] >> t[2];
-      faces.push_back(t);
+      fields >> t[0] >> t[1] >> t[2];
+      mesh.triangles.push_back({t[0] - 1, t[1] - 1, t[2] - 1});
     }
   }
-  ASSERT_GT(faces.size(), 3000u);
-  std::mt19937 rng(7);
-  std::vector<int> newIndex(vertices.size());
-  std::iota(newIndex.begin(), newIndex.end(), 0);
-  std::shuffle(newIndex.begin(), newIndex.end(), rng);
-  std::vector<std::string> shuffledVertices(vertices.size());
-  for (std::size_t v = 0; v < vertices.size(); ++v) shuffledVertices[newIndex[v]] = vertices[v];
-  std::shuffle(faces.begin(), faces.end(), rng);
+  ASSERT_GT(mesh.numFaces(), 3000u);
+  const symremesh::IndexedMesh shuffled = symremesh::test::reordered(mesh, 7);
   std::ostringstream out;
-  for (const std::string& v : shuffledVertices) out << v << "\n";
-  for (const auto& t : faces) {
-    const int r = static_cast<int>(rng() % 3);
-    out << "f";
-    for (int k = 0; k < 3; ++k) out << " " << newIndex[t[(r + k) % 3] - 1] + 1;
-    out << "\n";
-  }
+  out.precision(17);  // the same doubles back
+  for (const auto& p : shuffled.positions)
+    out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (const auto& t : shuffled.triangles)
+    out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   write("s.obj", out.str());
   for (const char* name : {"m", "s"}) {
     const Outcome o = run(std::string("--quiet run ") + path(std::string(name) + ".obj") + " -o " +

@@ -11,8 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <numeric>
-#include <random>
 
 using namespace symremesh;
 
@@ -177,25 +175,6 @@ TEST(Repair, ShapeNetSoupsBecomeManifold) {
 
 namespace {
 
-// `mesh` with its vertices renumbered, its faces shuffled and each face's vertex list rotated
-// (orientation kept), from `seed`.
-IndexedMesh reordered(const IndexedMesh& mesh, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::vector<int> newIndex(mesh.numVertices());
-  std::iota(newIndex.begin(), newIndex.end(), 0);
-  std::shuffle(newIndex.begin(), newIndex.end(), rng);
-  IndexedMesh out;
-  out.positions.resize(mesh.numVertices());
-  for (std::size_t v = 0; v < mesh.numVertices(); ++v)
-    out.positions[newIndex[v]] = mesh.positions[v];
-  for (const auto& t : mesh.triangles) {
-    const int r = static_cast<int>(rng() % 3);
-    out.triangles.push_back({newIndex[t[r]], newIndex[t[(r + 1) % 3]], newIndex[t[(r + 2) % 3]]});
-  }
-  std::shuffle(out.triangles.begin(), out.triangles.end(), rng);
-  return out;
-}
-
 double meanCentroidStep(const IndexedMesh& mesh) {
   auto centroid = [&](std::size_t f) {
     const auto& t = mesh.triangles[f];
@@ -226,7 +205,7 @@ TEST(Repair, TheOrderOfTheFileDoesNotChangeTheRepairedMesh) {
   const IndexedMesh a = toIndexedMesh(repairMesh(soup).mesh);
   for (std::uint32_t seed : {1u, 2u, 3u}) {
     SCOPED_TRACE(seed);
-    const IndexedMesh shuffled = reordered(soup, seed);
+    const IndexedMesh shuffled = test::reordered(soup, seed);
     const RepairResult r = repairMesh(shuffled);
     const IndexedMesh b = toIndexedMesh(r.mesh);
     ASSERT_EQ(a.numVertices(), b.numVertices());

@@ -2,8 +2,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <random>
 
 namespace symremesh::test {
@@ -142,6 +144,23 @@ IndexedMesh combined(const IndexedMesh& a, const IndexedMesh& b) {
   const int base = static_cast<int>(a.numVertices());
   out.positions.insert(out.positions.end(), b.positions.begin(), b.positions.end());
   for (const auto& t : b.triangles) out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return out;
+}
+
+IndexedMesh reordered(const IndexedMesh& mesh, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::vector<int> newIndex(mesh.numVertices());
+  std::iota(newIndex.begin(), newIndex.end(), 0);
+  std::shuffle(newIndex.begin(), newIndex.end(), rng);
+  IndexedMesh out;
+  out.positions.resize(mesh.numVertices());
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v)
+    out.positions[newIndex[v]] = mesh.positions[v];
+  for (const auto& t : mesh.triangles) {
+    const int r = static_cast<int>(rng() % 3);
+    out.triangles.push_back({newIndex[t[r]], newIndex[t[(r + 1) % 3]], newIndex[t[(r + 2) % 3]]});
+  }
+  std::shuffle(out.triangles.begin(), out.triangles.end(), rng);
   return out;
 }
 

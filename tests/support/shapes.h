@@ -42,4 +42,8 @@ IndexedMesh withNormalNoise(const IndexedMesh& mesh, double fractionOfDiagonal, 
 // Appends `b` to `a` (two components).
 IndexedMesh combined(const IndexedMesh& a, const IndexedMesh& b);
 
+// `mesh` with its vertices renumbered, its faces shuffled and each face's vertex list rotated
+// (orientation kept), from `seed`: the same surface as a file could list it in another order.
+IndexedMesh reordered(const IndexedMesh& mesh, std::uint32_t seed);
+
 }  // namespace symremesh::test
