@@ -20,6 +20,8 @@ void SplitOptions::validate() const {
     throw UsageError("split plane tolerance must be in [0, 0.1) of the diagonal");
   if (!(snapFraction >= 0.0 && snapFraction < 0.5))
     throw UsageError("split snap fraction must be in [0, 0.5) of the shortest edge");
+  if (!(partnerTolerance >= 0.0 && partnerTolerance < 0.1))
+    throw UsageError("split partner tolerance must be in [0, 0.1) of the diagonal");
 }
 
 namespace {
@@ -121,11 +123,62 @@ class PlaneSplitter {
   std::unordered_map<std::uint64_t, int> cuts_;
 };
 
+// The vertices of a point set bucketed in cubes of a given side, for "is there a vertex within
+// the side of this point" queries.
+class VertexGrid {
+ public:
+  VertexGrid(const std::vector<Vec3>& points, double cell)
+      : points_(points), cell_(cell), origin_(boundingBox(points).min) {
+    cells_.reserve(points.size());
+    for (std::size_t v = 0; v < points.size(); ++v)
+      cells_.push_back({key(cellOf(points[v])), static_cast<int>(v)});
+    std::sort(cells_.begin(), cells_.end());
+  }
+
+  // The vertex nearest to x among those within `cell` of it, or -1.
+  int nearest(const Vec3& x) const {
+    const Eigen::Array3i c = cellOf(x);
+    int best = -1;
+    double bestDistance = cell_ * cell_;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const Eigen::Array3i n = c + Eigen::Array3i(dx, dy, dz);
+          if ((n < 0).any() || (n >= kCells).any()) continue;
+          const std::uint64_t k = key(n);
+          auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(k, -1));
+          for (; it != cells_.end() && it->first == k; ++it) {
+            const double d = (points_[it->second] - x).squaredNorm();
+            if (d <= bestDistance) bestDistance = d, best = it->second;
+          }
+        }
+    return best;
+  }
+
+ private:
+  static constexpr int kCells = 1 << 21;
+
+  Eigen::Array3i cellOf(const Vec3& x) const {
+    const Vec3 c = ((x - origin_) / cell_).array().floor().cwiseMax(-1.0).cwiseMin(kCells);
+    return c.cast<int>().array();
+  }
+  static std::uint64_t key(const Eigen::Array3i& c) {
+    return (static_cast<std::uint64_t>(c.x()) << 42) | (static_cast<std::uint64_t>(c.y()) << 21) |
+           static_cast<std::uint64_t>(c.z());
+  }
+
+  const std::vector<Vec3>& points_;
+  double cell_;
+  Vec3 origin_;
+  std::vector<std::pair<std::uint64_t, int>> cells_;
+};
+
 // Vertices within snapFraction x their shortest edge of exactly one plane move onto it, unless
-// one of their faces would turn over, and are marked on it. A vertex moves less than its distance
-// to any other plane, so it stays on its side of those.
-void snapToPlanes(IndexedMesh& mesh, std::vector<int>& vertexOnPlane, const std::vector<Plane>& planes,
-                  double snapFraction) {
+// one of their faces would turn over, or a mirror partner in another plane would no longer be
+// one, and are marked on it. A vertex moves less than its distance to any other plane, so it stays
+// on its side of those.
+void snapToPlanes(IndexedMesh& mesh, std::vector<int>& vertexOnPlane,
+                  const std::vector<Plane>& planes, double snapFraction, double partnerDistance) {
   const std::size_t nv = mesh.positions.size();
   const auto& p = mesh.positions;
   std::vector<double> shortest(nv, std::numeric_limits<double>::infinity());
@@ -135,37 +188,66 @@ void snapToPlanes(IndexedMesh& mesh, std::vector<int>& vertexOnPlane, const std:
       shortest[t[k]] = std::min(shortest[t[k]], length);
       shortest[t[(k + 1) % 3]] = std::min(shortest[t[(k + 1) % 3]], length);
     }
-  // Phase 1: the candidates, each with its one near plane; Phase 2: their faces.
+  // Phase 1: the candidates, each with its one near plane, and where they would move.
   std::vector<int> nearPlane(nv, -1);
+  std::vector<Vec3> moved(p);
   bool any = false;
   for (std::size_t v = 0; v < nv; ++v) {
     int count = 0;
     for (std::size_t k = 0; k < planes.size(); ++k)
       if (std::abs(planes[k].signedDistance(p[v])) <= snapFraction * shortest[v]) nearPlane[v] = static_cast<int>(k), ++count;
     if (count != 1) nearPlane[v] = -1;
-    any |= nearPlane[v] >= 0;
+    if (nearPlane[v] < 0) continue;
+    any = true;
+    const Plane& near = planes[nearPlane[v]];
+    moved[v] = p[v] - near.signedDistance(p[v]) * near.normal();
   }
   if (!any) return;
+  // Phase 2: candidates whose mirror partner in another plane would stop being one stay where
+  // they are; that may break a partner's pair in turn, so until nothing changes.
+  if (planes.size() > 1 && partnerDistance > 0.0) {
+    const VertexGrid grid(p, partnerDistance);
+    std::vector<std::vector<std::pair<int, int>>> partners(nv);  // (plane, partner)
+    for (std::size_t v = 0; v < nv; ++v) {
+      if (nearPlane[v] < 0) continue;
+      for (std::size_t k = 0; k < planes.size(); ++k) {
+        if (static_cast<int>(k) == nearPlane[v]) continue;
+        const int partner = grid.nearest(planes[k].reflectPoint(p[v]));
+        if (partner >= 0) partners[v].push_back({static_cast<int>(k), partner});
+      }
+    }
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t v = 0; v < nv; ++v) {
+        if (nearPlane[v] < 0) continue;
+        for (const auto& [k, partner] : partners[v])
+          if ((moved[partner] - planes[k].reflectPoint(moved[v])).norm() > partnerDistance) {
+            nearPlane[v] = -1;
+            moved[v] = p[v];
+            changed = true;
+            break;
+          }
+      }
+    }
+  }
   std::vector<std::vector<int>> faces(nv);
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
     for (int v : mesh.triangles[f])
       if (nearPlane[v] >= 0) faces[v].push_back(static_cast<int>(f));
   // Phase 3: move, unless a face would turn over (checked against the positions moved so far).
   for (std::size_t v = 0; v < nv; ++v) {
-    const int near = nearPlane[v];
-    if (near < 0) continue;
-    const Vec3 moved = p[v] - planes[near].signedDistance(p[v]) * planes[near].normal();
+    if (nearPlane[v] < 0) continue;
     bool keepsOrientation = true;
     for (int f : faces[v]) {
       const auto& t = mesh.triangles[f];
-      auto at = [&](int k) { return t[k] == static_cast<int>(v) ? moved : p[t[k]]; };
+      auto at = [&](int k) { return t[k] == static_cast<int>(v) ? moved[v] : p[t[k]]; };
       const Vec3 before = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
       const Vec3 after = (at(1) - at(0)).cross(at(2) - at(0));
       if (!(before.dot(after) > 0.0)) keepsOrientation = false;
     }
     if (!keepsOrientation) continue;
-    mesh.positions[v] = moved;
-    vertexOnPlane[v] = near;
+    mesh.positions[v] = moved[v];
+    vertexOnPlane[v] = nearPlane[v];
   }
 }
 
@@ -179,8 +261,11 @@ SplitMesh splitFacesAtPlanes(const SurfaceMesh& mesh, const std::vector<Plane>& 
   std::vector<int> originalFace(indexed.triangles.size());
   for (std::size_t f = 0; f < originalFace.size(); ++f) originalFace[f] = static_cast<int>(f);
   std::vector<int> vertexOnPlane(indexed.positions.size(), -1);
-  const double tolerance = options.planeTolerance * boundingBox(indexed.positions).diagonal();
-  if (options.snapFraction > 0.0) snapToPlanes(indexed, vertexOnPlane, planes, options.snapFraction);
+  const double diagonal = boundingBox(indexed.positions).diagonal();
+  const double tolerance = options.planeTolerance * diagonal;
+  if (options.snapFraction > 0.0)
+    snapToPlanes(indexed, vertexOnPlane, planes, options.snapFraction,
+                 options.partnerTolerance * diagonal);
 
   // Phase 2: one plane after the other (a later plane may split faces an earlier one created).
   for (std::size_t k = 0; k < planes.size(); ++k) {

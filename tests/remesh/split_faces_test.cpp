@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace symremesh {
 namespace {
@@ -186,12 +187,77 @@ TEST(SplitFaces, SnapsVerticesAHairOffThePlaneOntoIt) {
   EXPECT_GT(splitFacesAtPlanes(mesh, {plane}, exact).mesh.number_of_faces(), mesh.number_of_faces());
 }
 
+// Every input vertex of `split` whose reflection in `plane` was an input vertex still has its
+// reflection among the split's vertices, to within 1e-12.
+int brokenMirrorPairs(const IndexedMesh& input, const SplitMesh& split, const Plane& plane) {
+  std::vector<Vec3> out;
+  for (auto v : split.mesh.vertices()) out.push_back(toVec3(split.mesh.point(v)));
+  auto nearest = [](const std::vector<Vec3>& points, const Vec3& x, std::size_t count) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < count; ++i) best = std::min(best, (points[i] - x).norm());
+    return best;
+  };
+  int broken = 0;
+  const std::size_t n = input.positions.size();
+  for (std::size_t v = 0; v < n; ++v) {
+    if (nearest(input.positions, plane.reflectPoint(input.positions[v]), n) > 1e-12) continue;
+    if (nearest(out, plane.reflectPoint(out[v]), n) > 1e-12) ++broken;
+  }
+  return broken;
+}
+
+// The torus is a mirror image of itself in x = 0. A second plane through the z axis, a hundredth
+// of a ring step past vertex ring 3, is not perpendicular to it: snapping rings 3 and 27 onto it
+// (1e-3 of the diagonal at most, within the snap's 5 % of an edge) would move them but not their
+// mirror images, rings 21 and 45, so the snap leaves them. The plane z = 1e-3 is perpendicular to
+// x = 0: the vertices on the torus' equator and their mirror images move alike, so they snap.
+TEST(SplitFaces, TheSnapKeepsMirrorPartnersInOtherPlanes) {
+  const IndexedMesh torus = test::torus(48, 24);
+  const SurfaceMesh mesh = toSurfaceMesh(torus);
+  const Plane mirror(Vec3::UnitX(), 0.0);
+  const double step = 2.0 * kPi / 48, phi = 3.01 * step;
+  const Plane weak(Vec3(-std::sin(phi), std::cos(phi), 0.0), 0.0);
+  const Plane level(Vec3::UnitZ(), 1e-3);
+  auto snappedOnto = [&](const SplitMesh& split, int plane) {  // input vertices marked on it
+    int count = 0;
+    for (std::size_t v = 0; v < torus.positions.size(); ++v)
+      count += split.vertexOnPlane[v] == plane;
+    return count;
+  };
+
+  const SplitMesh kept = splitFacesAtPlanes(mesh, {mirror, weak});
+  EXPECT_TRUE(kept.mesh.is_valid(false));
+  expectOneSided(kept, {mirror, weak}, 1e-9 * 3.8);
+  EXPECT_EQ(brokenMirrorPairs(torus, kept, mirror), 0);
+  EXPECT_EQ(snappedOnto(kept, 1), 0);
+  for (int ring : {3, 27})
+    for (int j = 0; j < 24; ++j) {
+      const std::size_t v = ring * 24 + j;
+      EXPECT_EQ(toVec3(kept.mesh.point(SurfaceMesh::Vertex_index(v))), torus.positions[v]);
+    }
+
+  SplitOptions unchecked;
+  unchecked.partnerTolerance = 0.0;
+  const SplitMesh broken = splitFacesAtPlanes(mesh, {mirror, weak}, unchecked);
+  EXPECT_EQ(brokenMirrorPairs(torus, broken, mirror), 2 * 2 * 24);  // rings 3, 27 and partners
+  EXPECT_EQ(snappedOnto(broken, 1), 2 * 24);
+
+  const SplitMesh levelSplit = splitFacesAtPlanes(mesh, {mirror, level});
+  EXPECT_TRUE(levelSplit.mesh.is_valid(false));
+  EXPECT_EQ(brokenMirrorPairs(torus, levelSplit, mirror), 0);
+  EXPECT_EQ(snappedOnto(levelSplit, 1),
+            2 * (48 - 2));  // the equator's two rings but where they meet x = 0
+}
+
 TEST(SplitFaces, RejectsBadTolerance) {
   SplitOptions options;
   options.planeTolerance = -1.0;
   EXPECT_THROW(options.validate(), UsageError);
   options.planeTolerance = 1e-9;
   options.snapFraction = 0.5;
+  EXPECT_THROW(options.validate(), UsageError);
+  options.snapFraction = 0.05;
+  options.partnerTolerance = -1e-4;
   EXPECT_THROW(options.validate(), UsageError);
 }
 

@@ -19,11 +19,19 @@ struct SplitOptions {
   // has no mirror image on the other, and every patch corner on it goes unpaired (face.obj, 50
   // proxies: 39 of 194 anchors unpaired, 2 of 173 with it).
   double snapFraction = 0.05;
+  // A vertex whose reflection in another plane lies within this x the diagonal of a vertex (its
+  // mirror partner there, itself when it lies on that plane) moves only if it and its partner
+  // stay mirror images within it after the snap, both moving as their planes say. Without it a
+  // weak plane's snap moved two vertices of ShapeNet 4bd1e17e by 4.8e-4 of the diagonal, its
+  // components no longer mirrored in the top plane within the 1e-4 of MirrorHalvesOptions, and
+  // its output's symmetry error went 7.7e-17 -> 5.8e-3 (100 proxies). 0 = no such check.
+  double partnerTolerance = 1e-4;
 
   void validate() const;  // throws UsageError
 };
 
-// First moves the vertices within snapFraction of one plane onto it (see SplitOptions). Then
+// First moves the vertices within snapFraction of one plane onto it, keeping the mirror partners
+// other planes have (see SplitOptions). Then
 // splits, plane after plane, every triangle with vertices strictly on both sides of the plane:
 // a triangle with one vertex on the plane becomes two, any other crossed triangle three (the
 // quadrilateral side split along its shorter diagonal). New vertices are the edge/plane
