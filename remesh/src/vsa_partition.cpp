@@ -240,8 +240,8 @@ struct VsaPartitioner::Impl {
 
     // Phase 2: where components are their own (or each other's) mirror images within the
     // tolerance, one side replaces the other (its faces keep their input faces, its vertices
-    // their plane marks; a second split cuts the reflected faces at the other planes), and all
-    // of the above is the mirrored mesh's.
+    // their plane marks; a second split cuts the reflected faces at the planes perpendicular to
+    // the mirror plane), and all of the above is the mirrored mesh's.
     if (options.mirror.tolerance > 0.0 && !part.planes.empty()) {
       start = std::chrono::steady_clock::now();
       MirroredHalves mirrored =
@@ -249,7 +249,23 @@ struct VsaPartitioner::Impl {
       mirror = {mirrored.plane,   mirrored.components,      mirrored.area,
                 mirrored.twinned, mirrored.totalComponents, mirrored.rejected};
       if (mirrored.plane >= 0) {
-        SplitMesh again = splitFacesAtPlanes(mirrored.split.mesh, part.planes);
+        // Only at the planes the mirror plane maps onto themselves (itself, planes perpendicular
+        // to it): the kept side was cut at any other plane q and the reflected side along q's
+        // image, so cutting that side at q too would leave the mesh no mirror image of itself
+        // (suzanne with 3 planes at 30 proxies: 2 of 79 anchors unpaired, symmetry error 1.1e-3).
+        const Vec3& mirrorNormal = part.planes[mirrored.plane].normal();
+        std::vector<Plane> invariant;
+        std::vector<int> planeOf;
+        for (std::size_t k = 0; k < part.planes.size(); ++k)
+          if (static_cast<int>(k) == mirrored.plane ||
+              2.0 * std::abs(part.planes[k].normal().dot(mirrorNormal)) <=
+                  SplitOptions{}.planeTolerance) {
+            invariant.push_back(part.planes[k]);
+            planeOf.push_back(static_cast<int>(k));
+          }
+        SplitMesh again = splitFacesAtPlanes(mirrored.split.mesh, invariant);
+        for (int& k : again.vertexOnPlane)
+          if (k >= 0) k = planeOf[k];
         for (int& f : again.originalFace) {
           mirroredFace.push_back(mirrored.mirroredFace[f]);
           f = mirrored.split.originalFace[f];

@@ -220,5 +220,34 @@ TEST(MirrorHalves, ThePartitionPairsEveryFaceOfTheMirroredMesh) {
   EXPECT_EQ(partitionSurface(mesh, {plane}, options).mirror.plane, -1);
 }
 
+// With more planes than the mirror plane: the mirrored mesh stays its own mirror image. The
+// kept side was cut at a plane 30 degrees off the mirror plane and the reflected side along that
+// plane's image; cutting the reflected side at the plane too would make it no mirror image. A
+// plane perpendicular to the mirror plane cuts both sides alike.
+TEST(MirrorHalves, OtherPlanesLeaveTheMirroredMeshAMirrorImage) {
+  const test::MirrorSymmetricShape shape(3);
+  const SurfaceMesh mesh = toSurfaceMesh(test::facetedHalvesTriangulatedApart(shape, 2));
+  std::vector<SymmetryPlane> planes(3);
+  planes[0].plane = test::MirrorSymmetricShape::symmetryPlane();
+  planes[1].plane = Plane(Vec3(std::cos(0.52), std::sin(0.52), 0.0), 0.05);
+  planes[2].plane = Plane(Vec3::UnitZ(), 0.03);
+  PartitionOptions options;
+  options.proxies = 20;
+  const PartitionResult r = partitionSurface(mesh, planes, options);
+  ASSERT_EQ(r.mirror.plane, 0);
+  const IndexedMesh out = toIndexedMesh(r.partition.split.mesh);
+  const auto [vertices, faces] = mirroredFractions(out, planes[0].plane);
+  EXPECT_EQ(vertices, 1.0);
+  EXPECT_EQ(faces, 1.0);
+  // The perpendicular plane cut the mirrored mesh: its vertices are marked and on it.
+  int onLevel = 0;
+  for (std::size_t v = 0; v < out.numVertices(); ++v)
+    if (r.partition.split.vertexOnPlane[v] == 2) {
+      ++onLevel;
+      EXPECT_LT(std::abs(planes[2].plane.signedDistance(out.positions[v])), 1e-12);
+    }
+  EXPECT_GT(onLevel, 0);
+}
+
 }  // namespace
 }  // namespace symremesh
