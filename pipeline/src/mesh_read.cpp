@@ -535,6 +535,11 @@ MeshFormat meshFormatFromPath(const std::string& path) {
   if (ext == ".ply") return MeshFormat::kPly;
   if (ext == ".off") return MeshFormat::kOff;
   if (ext == ".stl") return MeshFormat::kStl;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UsageError(path + ": is a directory, not a mesh file");
+  if (ext.empty())
+    throw UsageError(path +
+                     ": no extension to tell the mesh format (use .obj, .ply, .off or .stl)");
   throw UsageError(path + ": unknown mesh format '" + ext + "' (use .obj, .ply, .off or .stl)");
 }
 

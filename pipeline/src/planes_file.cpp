@@ -55,8 +55,14 @@ std::vector<SymmetryPlane> readPlanesFile(const std::string& path) {
   try {
     in >> doc;
   } catch (const nlohmann::json::exception& e) {
+    // "[json.exception.parse_error.101] parse error at line 1, column 1: ...; last read: '...'"
+    // without the library's tag and the echo of the input (which may be binary).
     std::string msg = e.what();
-    throw InputError(path + ": malformed JSON (" + msg.substr(0, 120) + ")");
+    if (const auto tag = msg.find("] "); msg.front() == '[' && tag != std::string::npos)
+      msg.erase(0, tag + 2);
+    if (const auto echo = msg.find("; last read"); echo != std::string::npos) msg.erase(echo);
+    if (msg.size() > 160) msg = msg.substr(0, 157) + "...";
+    throw InputError(path + ": malformed JSON: " + msg);
   }
   return parsePlanes(doc, path);
 }

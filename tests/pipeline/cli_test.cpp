@@ -89,6 +89,10 @@ TEST_F(Cli, HelpVersionAndUsageErrors) {
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.ply") + " --plane 1,0,0").code, 2);
   EXPECT_EQ(run("run " + path("m.obj") + " -o " + path("o.stl")).code, 2);
   EXPECT_FALSE(fs::exists(path("o.ply")));
+  fs::create_directories(path("folder"));
+  expectFailure("remesh " + path("m.obj") + " -o " + path("folder"), 2, "is a directory");
+  expectFailure("remesh " + path("m.obj") + " -o " + path("noext"), 2, "no extension");
+  EXPECT_FALSE(fs::exists(path("noext")));
 }
 
 TEST_F(Cli, BadInputsExitWith3AndWriteNothing) {

@@ -40,6 +40,20 @@ TEST(PlanesFile, BadFilesAreInputErrors) {
     EXPECT_THROW(readPlanesFile(path), InputError) << text;
   }
   EXPECT_THROW(readPlanesFile(dir + "/none.json"), InputError);
+  // A file that is no JSON at all: one line naming the file and the place, without the parser's
+  // tag or an echo of the (possibly binary) input.
+  writeTextFileAtomically(dir + "/mesh.json", "v 0 0 0\nv 1 0 0\nf 1 2 3\n");
+  try {
+    readPlanesFile(dir + "/mesh.json");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find(dir + "/mesh.json: malformed JSON: parse error at line 1, column 1"), 0u)
+        << message;
+    EXPECT_EQ(message.find("json.exception"), std::string::npos) << message;
+    EXPECT_EQ(message.find("last read"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
   std::filesystem::remove_all(dir);
 }
 
