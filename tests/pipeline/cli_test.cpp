@@ -295,6 +295,32 @@ TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
   }
 }
 
+// Meshes that are mirror images of themselves within 1e-4 (mirrored before the partition) come
+// out exact mirror images with every plane `run` detects, not only their top one: a weaker
+// plane's snap must not move a vertex off its mirror image (4bd1e17e: 5.8e-3 before), and the
+// mirrored mesh must not be cut at a plane oblique to the mirror plane (suzanne and the teapot
+// at 30 proxies: 1.1e-3 and 1.5e-3 before).
+TEST_F(Cli, MirroredMeshesStayExactMirrorImagesWithEveryDetectedPlane) {
+  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
+  const std::pair<const char*, int> cases[] = {
+      {"suzanne.obj", 30},
+      {"teapot.obj", 30},
+      {"shapenet/4bd1e17e8bfe8d5622309d9bc2301ff1.obj", 100}};
+  for (const auto& [name, proxies] : cases) {
+    SYMREMESH_REQUIRE_SHARED_MESH(mesh, name);
+    SCOPED_TRACE(name);
+    const Outcome o = run("--quiet run " + mesh + " -o " + path("m.ply") + " --proxies " +
+                          std::to_string(proxies) + " --force --report " + path("m.json"));
+    ASSERT_EQ(o.code, 0) << o.err;
+    const auto report = nlohmann::json::parse(slurp(path("m.json")));
+    EXPECT_GE(report["planes"].size(), 2u);
+    EXPECT_GE(report["remesh"]["mirror"]["plane"].get<int>(), 0);
+    EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
+    const int plane = report["remesh"]["mirror"]["plane"].get<int>();
+    EXPECT_LE(report["evaluate"]["symmetry_error"][plane].get<double>(), 1e-12);
+  }
+}
+
 // A soup of 251 components whose repair did not converge with its merged anchor clusters (a
 // non-manifold vertex left; 2026-12-16): the meshing runs again without them, and says so.
 TEST_F(Cli, ASoupWhoseClustersBreakTheRepairIsMeshedWithoutThem) {
