@@ -123,23 +123,25 @@ class PlaneSplitter {
   std::unordered_map<std::uint64_t, int> cuts_;
 };
 
-// The vertices of a point set bucketed in cubes of a given side, for "is there a vertex within
-// the side of this point" queries.
+// The vertices of a point set bucketed in cubes at least `radius` wide, for "the nearest vertex
+// within `radius` of this point" queries.
 class VertexGrid {
  public:
-  VertexGrid(const std::vector<Vec3>& points, double cell)
-      : points_(points), cell_(cell), origin_(boundingBox(points).min) {
+  VertexGrid(const std::vector<Vec3>& points, double radius) : points_(points), radius_(radius) {
+    const BoundingBox box = boundingBox(points);
+    origin_ = box.min;
+    cell_ = std::max(radius, box.extent().maxCoeff() / (kCells - 2));  // every point in a cell
     cells_.reserve(points.size());
     for (std::size_t v = 0; v < points.size(); ++v)
       cells_.push_back({key(cellOf(points[v])), static_cast<int>(v)});
     std::sort(cells_.begin(), cells_.end());
   }
 
-  // The vertex nearest to x among those within `cell` of it, or -1.
+  // The vertex nearest to x among those within the radius of it, or -1.
   int nearest(const Vec3& x) const {
     const Eigen::Array3i c = cellOf(x);
     int best = -1;
-    double bestDistance = cell_ * cell_;
+    double bestDistance = radius_ * radius_;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
@@ -168,7 +170,8 @@ class VertexGrid {
   }
 
   const std::vector<Vec3>& points_;
-  double cell_;
+  double radius_;
+  double cell_ = 0.0;
   Vec3 origin_;
   std::vector<std::pair<std::uint64_t, int>> cells_;
 };
