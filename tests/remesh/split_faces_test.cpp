@@ -236,6 +236,11 @@ TEST(SplitFaces, TheSnapKeepsMirrorPartnersInOtherPlanes) {
       EXPECT_EQ(toVec3(kept.mesh.point(SurfaceMesh::Vertex_index(v))), torus.positions[v]);
     }
 
+  // Partners are found at any tolerance, however fine against the mesh's extent.
+  SplitOptions fine;
+  fine.partnerTolerance = 1e-12;
+  EXPECT_EQ(brokenMirrorPairs(torus, splitFacesAtPlanes(mesh, {mirror, weak}, fine), mirror), 0);
+
   SplitOptions unchecked;
   unchecked.partnerTolerance = 0.0;
   const SplitMesh broken = splitFacesAtPlanes(mesh, {mirror, weak}, unchecked);
