@@ -187,8 +187,8 @@ TEST(SplitFaces, SnapsVerticesAHairOffThePlaneOntoIt) {
   EXPECT_GT(splitFacesAtPlanes(mesh, {plane}, exact).mesh.number_of_faces(), mesh.number_of_faces());
 }
 
-// Every input vertex of `split` whose reflection in `plane` was an input vertex still has its
-// reflection among the split's vertices, to within 1e-12.
+// The input vertices whose reflection in `plane` was an input vertex but, after the split, is no
+// longer among the split's vertices (to within 1e-12).
 int brokenMirrorPairs(const IndexedMesh& input, const SplitMesh& split, const Plane& plane) {
   std::vector<Vec3> out;
   for (auto v : split.mesh.vertices()) out.push_back(toVec3(split.mesh.point(v)));
@@ -208,7 +208,7 @@ int brokenMirrorPairs(const IndexedMesh& input, const SplitMesh& split, const Pl
 
 // The torus is a mirror image of itself in x = 0. A second plane through the z axis, a hundredth
 // of a ring step past vertex ring 3, is not perpendicular to it: snapping rings 3 and 27 onto it
-// (1e-3 of the diagonal at most, within the snap's 5 % of an edge) would move them but not their
+// (2.5e-4 … 4.6e-4 of the diagonal, within the snap's 5 % of an edge) would move them but not their
 // mirror images, rings 21 and 45, so the snap leaves them. The plane z = 1e-3 is perpendicular to
 // x = 0: the vertices on the torus' equator and their mirror images move alike, so they snap.
 TEST(SplitFaces, TheSnapKeepsMirrorPartnersInOtherPlanes) {
