@@ -185,8 +185,7 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
       out.mesh.positions.push_back(plane.reflectPoint(out.mesh.positions[kept[v]]));
       // A mark on a plane perpendicular to this one holds for the image too.
       const int j = out.vertexOnPlane[kept[v]];
-      const bool perpendicular =
-          j >= 0 && std::abs(planes[j].normal().dot(plane.normal())) <= 1e-12;
+      const bool perpendicular = j >= 0 && perpendicularPlanes(plane, planes[j]);
       out.vertexOnPlane.push_back(perpendicular ? j : -1);
     }
     return reflected[v];
@@ -205,6 +204,10 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
 }
 
 }  // namespace
+
+bool perpendicularPlanes(const Plane& a, const Plane& b) {
+  return std::abs(a.normal().dot(b.normal())) <= 1e-12;
+}
 
 MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& planes,
                             const MirrorMaps& maps, const std::vector<int>& component, int count,

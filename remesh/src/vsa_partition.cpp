@@ -253,13 +253,11 @@ struct VsaPartitioner::Impl {
         // to it): the kept side was cut at any other plane q and the reflected side along q's
         // image, so cutting that side at q too would leave the mesh no mirror image of itself
         // (suzanne with 3 planes at 30 proxies: 2 of 79 anchors unpaired, symmetry error 1.1e-3).
-        const Vec3& mirrorNormal = part.planes[mirrored.plane].normal();
         std::vector<Plane> invariant;
         std::vector<int> planeOf;
         for (std::size_t k = 0; k < part.planes.size(); ++k)
           if (static_cast<int>(k) == mirrored.plane ||
-              2.0 * std::abs(part.planes[k].normal().dot(mirrorNormal)) <=
-                  SplitOptions{}.planeTolerance) {
+              perpendicularPlanes(part.planes[mirrored.plane], part.planes[k])) {
             invariant.push_back(part.planes[k]);
             planeOf.push_back(static_cast<int>(k));
           }

@@ -50,6 +50,11 @@ struct MirroredHalves {
   std::vector<char> mirroredFace;  // per face of split.mesh: part of a mirrored component
 };
 
+// Whether the planes' normals are perpendicular (|n . n'| <= 1e-12): the reflection in either
+// then maps the other onto itself, so its cuts and vertex marks hold for the reflected side too.
+// The mirrored mesh keeps the marks of, and is cut again only at, the mirror plane and these.
+bool perpendicularPlanes(const Plane& a, const Plane& b);
+
 // `split` is the input cut at every plane, `maps` its mirror maps (their centroid distances are
 // the first, free test: only components whose faces all pass get their vertices measured),
 // `component` the connected component of each of its faces, in [0, count). For
