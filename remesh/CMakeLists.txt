@@ -2,6 +2,7 @@
 # The partition sources (split faces, metrics, proxy fit, mirror maps, Lloyd/teleport) ...
 set(SYMREMESH_PARTITION_SOURCES
   src/split_faces.cpp
+  src/mirror_blend.cpp
   src/mirror_halves.cpp
   src/vsa_metric.cpp
   src/proxy_fit.cpp

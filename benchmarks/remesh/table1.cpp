@@ -7,7 +7,7 @@
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1]
 //          [--rows table1|beyond|all|bunny,...] [--threads 0] [--samples 100000]
 //          [--symmetrize 0] [--support-distance 0.01] [--anchor-cluster 4] [--needle-angle 10]
-//          [--seeds 1]
+//          [--blend 0] [--blend-cutoff 0.1] [--seeds 1]
 //
 // Facts a reader needs:
 // - The paper's figure is the proxy-growing stage ("the clustering part"): here the partition
@@ -181,6 +181,7 @@ struct BenchOptions {
   std::string rows;  // comma-separated keys or table1 / beyond / all; empty = table1
   int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
   double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
+  MirrorBlendOptions blend;  // ours: the input's blend towards its mirror image (mirror_blend.h)
   // Ours: how far a mirror image may lie; given, it replaces detection's per-face support.
   std::optional<double> supportDistance;
   double anchorCluster = MeshingOptions{}.anchorClusterLength;  // ours (meshing.h)
@@ -268,6 +269,7 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.iterations = o.iterations;
   remesh.partition.convergence = 0.0;
   remesh.meshing.fit.symmetryWeight = o.symmetrize;
+  remesh.blend = o.blend;
   remesh.meshing.anchorClusterLength = o.anchorCluster;
   remesh.meshing.needleAngle = o.needleAngle;
   if (o.supportDistance) {
@@ -463,6 +465,10 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   s << "- " << o.iterations << " Lloyd iterations on both sides, " << o.maxPlanes
     << " detected plane(s) max, median of " << o.runs << " run(s); times in seconds";
   if (o.symmetrize > 0.0) s << "; ours with the fit's symmetry term at weight " << o.symmetrize;
+  if (o.blend.amount > 0.0)
+    s << "; ours with the input blended " << o.blend.amount
+      << " of the way to its midway symmetric surface (cutoff " << o.blend.cutoff
+      << " of the diagonal)";
   if (o.supportDistance)
     s << "; ours with the mirror support distance " << *o.supportDistance << " of the diagonal";
   if (o.anchorCluster != MeshingOptions{}.anchorClusterLength)
@@ -624,6 +630,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 30.0));
   app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
+  app.add_option("--blend", o.blend.amount,
+                 "ours: move the input this fraction of the way to its midway symmetric surface "
+                 "first (0 = off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option(
+         "--blend-cutoff", o.blend.cutoff,
+         "ours: the blend leaves vertices whose reflection lies farther than this x the diagonal")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--proxies", o.proxies,
                  "override the rows' proxy counts (ours K, CGAL K and 2K; 0 = Table 1's)")
       ->check(CLI::Range(0, 1000000));

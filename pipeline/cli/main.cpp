@@ -79,6 +79,17 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
          "other before the partition (0 = never)")
       ->check(CLI::Range(0.0, 0.0999))
       ->capture_default_str();
+  cmd->add_option(
+         "--blend", o.remeshOptions.blend.amount,
+         "move the input this fraction of the way towards its midway symmetric surface in the "
+         "first plane before remeshing (0 = off; 1 = halfway to its mirror image)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--blend-cutoff", o.remeshOptions.blend.cutoff,
+                  "the blend leaves a vertex whose reflection lies farther than this x the bbox "
+                  "diagonal from the surface (moves fade out from half of it)")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
   MeshingOptions& m = o.remeshOptions.meshing;
   cmd->add_option("--chord-error", m.chordError,
                   "secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")

@@ -225,6 +225,32 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_GT(wide["symmetric_proxies"].get<int>(), narrow["symmetric_proxies"].get<int>());
   EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --support-distance 0").code,
             2);
+  // --blend reaches the remesh and the report: with the plane 1 % of the diagonal off the mask's
+  // (mirror images 2 % apart), moving the input halfway to its mirror image makes the output
+  // more symmetric about that plane; 0 moves nothing.
+  auto blended = [&](const std::string& amount) {
+    const std::string report = path("blend-" + amount + ".json");
+    const Outcome s =
+        run("--quiet remesh " + path("mask.ply") + " -o " + path("blend.obj") +
+            " --force --proxies 20 --iterations 10 --plane 1,0,0," +
+            std::to_string(0.01 * diagonal) + " --blend " + amount + " --report " + report);
+    EXPECT_EQ(s.code, 0) << s.err;
+    return nlohmann::json::parse(slurp(report));
+  };
+  const auto still = blended("0"), halfway = blended("1");
+  EXPECT_EQ(still["remesh"]["blend"]["amount"].get<double>(), 0.0);
+  EXPECT_EQ(still["remesh"]["blend"]["moved_vertices"].get<int>(), 0);
+  EXPECT_EQ(halfway["remesh"]["blend"]["amount"].get<double>(), 1.0);
+  EXPECT_EQ(halfway["remesh"]["blend"]["cutoff"].get<double>(), 0.1);
+  EXPECT_GT(halfway["remesh"]["blend"]["moved_vertices"].get<int>(), 0);
+  EXPECT_GT(halfway["remesh"]["blend"]["rms_move"].get<double>(), 0.002);
+  EXPECT_TRUE(halfway["remesh"]["timings"].contains("mirror blend"));
+  EXPECT_LT(halfway["evaluate"]["symmetry_error"][0].get<double>(),
+            0.5 * still["evaluate"]["symmetry_error"][0].get<double>());
+  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend 1.5").code, 2);
+  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend -0.5").code, 2);
+  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend-cutoff 0").code,
+            2);
   // --anchor-cluster reaches the meshing and the report: on this mask at 20 proxies the default
   // merges two anchors into corresponding clusters' points, 0 none.
   auto clustered = [&](const std::string& extra) {

@@ -9,6 +9,7 @@ symremesh_add_test(remesh_partition_tests
     proxy_fit_test.cpp
     mirror_map_test.cpp
     mirror_halves_test.cpp
+    mirror_blend_test.cpp
     vsa_partition_test.cpp
     vsa_partition_real_test.cpp
   LIBS symremesh_remesh symremesh_pipeline)
