@@ -15,6 +15,7 @@ namespace symremesh {
 namespace {
 
 constexpr double kMinTurnCos = 0.5;  // a face may turn by at most 60 degrees
+constexpr double kMinShape = 0.1;    // and keep a tenth of its shape (height / longest edge)
 constexpr double kDegenerateArea =
     1e-12;                            // x diagonal^2: twice the area below which a face is flat
 constexpr int kRegionRings = 2;       // a broken face's vertices and this many rings around
@@ -24,6 +25,14 @@ constexpr int kMaxHalvings = 6;       // ... then halvings of the moves there be
 
 Vec3 faceCross(const std::vector<Vec3>& x, const std::array<int, 3>& t) {
   return (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
+}
+
+// Twice the area over the longest edge squared: the height over the longest edge, 0 when flat.
+double shape(const std::vector<Vec3>& x, const std::array<int, 3>& t, const Vec3& cross) {
+  const double longest =
+      std::max({(x[t[1]] - x[t[0]]).squaredNorm(), (x[t[2]] - x[t[1]]).squaredNorm(),
+                (x[t[0]] - x[t[2]]).squaredNorm()});
+  return longest > 0.0 ? cross.norm() / longest : 0.0;
 }
 
 std::vector<int> sortedUnique(std::vector<int> v) {
@@ -74,9 +83,10 @@ std::vector<Vec3> blendTowardsMirror(const IndexedMesh& mesh, const Plane& plane
 
   // Vetting. The nearest point of a reflection jumps where the surface folds or two sheets come
   // close, so neighbouring moves can disagree by more than an edge and fold faces between them.
-  // Where a face breaks (degenerates, turns by more than 60 degrees, or intersects a face it did
-  // not), the moves of its vertices and two rings around them are smoothed (one-ring means);
-  // where faces still break after kSmoothingRounds, those moves are halved, then withheld.
+  // Where a face breaks (degenerates, turns by more than 60 degrees, loses nine tenths of its
+  // height over its longest edge, or intersects a face it did not), the moves of its vertices and
+  // two rings around them are smoothed (one-ring means); where faces still break after
+  // kSmoothingRounds, those moves are halved, then withheld.
   std::vector<std::vector<int>> ring(x.size());
   for (const auto& t : faces)
     for (int k = 0; k < 3; ++k)
@@ -96,7 +106,8 @@ std::vector<Vec3> blendTowardsMirror(const IndexedMesh& mesh, const Plane& plane
       const Vec3& then = reference[f];
       if (then.norm() <= flat) return;  // flat from the start: no direction to keep
       const Vec3 now = faceCross(candidate, faces[f]);
-      if (now.norm() <= flat || !(now.dot(then) > kMinTurnCos * now.norm() * then.norm()))
+      if (now.norm() <= flat || !(now.dot(then) > kMinTurnCos * now.norm() * then.norm()) ||
+          shape(candidate, faces[f], now) < kMinShape * shape(x, faces[f], then))
         bad[f] = 1;
     });
     // Intersections are rare and costly to test (a pass over all faces): only once no face

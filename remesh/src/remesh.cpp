@@ -34,6 +34,12 @@ RemeshResult remeshSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPl
   result.partition = partitionSurface(blend ? blended : mesh, planes, partitionOptions, progress);
   MeshingResult meshing = extractMesh(result.partition.partition, options.meshing, progress);
   result.mesh = std::move(meshing.mesh);
+  if (blend && meshing.report.fellBackToInput) {
+    // The fallback is the input as given, not the blended surface the meshing saw.
+    result.mesh = mesh;
+    meshing.facePairedPlanes.assign(mesh.number_of_faces(), 0);
+    meshing.report.notes.push_back("the fallback output is the input before the blend");
+  }
   result.meshing = std::move(meshing.report);
   result.facePairedPlanes = std::move(meshing.facePairedPlanes);
   if (blend) result.timings.push_back({"mirror blend", blendSeconds});

@@ -8,9 +8,10 @@
 // amount trades part of the asymmetry for distance to the input. Only the first plane counts. A
 // vertex whose reflection lies farther than `cutoff` from the surface has no partner (a partial
 // symmetry, or no symmetry there) and stays; between half the cutoff and the cutoff its move fades
-// out linearly. Where a move degenerates a face, turns it by more than 60 degrees or makes it
-// intersect a face it did not intersect before, the moves around that face are smoothed, and if
-// that does not mend it, halved (up to 6 times), then withheld.
+// out linearly. Where a move degenerates a face, turns it by more than 60 degrees, flattens it to a
+// tenth of its height over its longest edge or makes it intersect a face it did not before, the
+// moves around that face are smoothed, and if that does not mend it, halved (up to 6 times), then
+// withheld.
 #pragma once
 
 #include "symremesh/core/plane.h"
