@@ -347,6 +347,29 @@ TEST_F(Cli, MirroredMeshesStayExactMirrorImagesWithEveryDetectedPlane) {
   }
 }
 
+// A scan whose halves differ by more than the approximation error (Cheburashka at 50 proxies:
+// input symmetry error 5.9e-3, output RMSD 3.3e-3): --blend 0.6 makes the output more symmetric
+// at no more RMSD (Table 1, 2026-12-18: 5.16e-3 -> 3.31e-3 at RMSD 3.28e-3 -> 2.88e-3, seed 0).
+TEST_F(Cli, BlendMakesAScanWhoseHalvesDifferMoreSymmetric) {
+  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
+  SYMREMESH_REQUIRE_SHARED_MESH(mesh, "cheburashka.obj");
+  auto remeshed = [&](const std::string& amount) {
+    const std::string report = path("blend-" + amount + ".json");
+    const Outcome o =
+        run("--quiet run " + mesh + " -o " + path("m.ply") +
+            " --proxies 50 --max-planes 1 --force --blend " + amount + " --report " + report);
+    EXPECT_EQ(o.code, 0) << o.err;
+    return nlohmann::json::parse(slurp(report));
+  };
+  const auto off = remeshed("0"), on = remeshed("0.6");
+  EXPECT_TRUE(on["meshing"]["valid"].get<bool>());
+  EXPECT_FALSE(on["meshing"]["fell_back_to_input"].get<bool>());
+  EXPECT_GT(on["remesh"]["blend"]["moved_vertices"].get<int>(), 0);
+  EXPECT_LT(on["evaluate"]["symmetry_error"][0].get<double>(),
+            0.75 * off["evaluate"]["symmetry_error"][0].get<double>());
+  EXPECT_LT(on["evaluate"]["rmsd"].get<double>(), 1.15 * off["evaluate"]["rmsd"].get<double>());
+}
+
 // A soup of 251 components whose repair did not converge with its merged anchor clusters (a
 // non-manifold vertex left; 2026-12-16): the meshing runs again without them, and says so.
 TEST_F(Cli, ASoupWhoseClustersBreakTheRepairIsMeshedWithoutThem) {
