@@ -242,7 +242,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                         {"energy", remeshed.partition.energyPerIteration},
                         {"alpha", o.remeshOptions.partition.alpha},
                         {"support_distance", o.remeshOptions.partition.supportDistance},
-                        {"support_from_planes", o.remeshOptions.partition.supportFromPlanes},
+                        // The blend computes its support on the blended surface.
+                        {"support_from_planes", o.remeshOptions.partition.supportFromPlanes &&
+                                                    !(remeshed.blend.amount > 0.0)},
                         {"blend",
                          {{"amount", remeshed.blend.amount},
                           {"cutoff", o.remeshOptions.blend.cutoff},

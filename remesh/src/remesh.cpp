@@ -32,6 +32,9 @@ RemeshResult remeshSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPl
   PartitionOptions partitionOptions = options.partition;
   if (blend) partitionOptions.supportFromPlanes = false;
   result.partition = partitionSurface(blend ? blended : mesh, planes, partitionOptions, progress);
+  if (options.blend.amount > 0.0 && planes.empty())
+    result.partition.warnings.push_back(
+        "the blend towards the mirror image needs a plane; without one it did not run");
   MeshingResult meshing = extractMesh(result.partition.partition, options.meshing, progress);
   result.mesh = std::move(meshing.mesh);
   if (blend && meshing.report.fellBackToInput) {

@@ -245,8 +245,19 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_GT(halfway["remesh"]["blend"]["moved_vertices"].get<int>(), 0);
   EXPECT_GT(halfway["remesh"]["blend"]["rms_move"].get<double>(), 0.002);
   EXPECT_TRUE(halfway["remesh"]["timings"].contains("mirror blend"));
+  EXPECT_TRUE(still["remesh"]["support_from_planes"].get<bool>());
+  EXPECT_FALSE(halfway["remesh"]["support_from_planes"].get<bool>());  // computed on the blend
   EXPECT_LT(halfway["evaluate"]["symmetry_error"][0].get<double>(),
             0.5 * still["evaluate"]["symmetry_error"][0].get<double>());
+  // Without a plane (plain VSA) the blend does not run, and says so.
+  const Outcome plain =
+      run("--quiet remesh " + path("mask.ply") + " -o " + path("plain.obj") +
+          " --proxies 20 --iterations 10 --blend 0.5 --report " + path("plain.json"));
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(plain.err.find("needs a plane"), std::string::npos) << plain.err;
+  const auto plainReport = nlohmann::json::parse(slurp(path("plain.json")));
+  EXPECT_EQ(plainReport["remesh"]["blend"]["amount"].get<double>(), 0.0);
+  EXPECT_NE(plainReport["remesh"]["warnings"].dump().find("needs a plane"), std::string::npos);
   EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend 1.5").code, 2);
   EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend -0.5").code, 2);
   EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend-cutoff 0").code,
