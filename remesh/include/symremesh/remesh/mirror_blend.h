@@ -24,7 +24,7 @@ namespace symremesh {
 struct MirrorBlendOptions {
   double amount = 0.0;    // in [0, 1]: the fraction of the way to the midway symmetric surface;
                           // 0 = off (Igea at 50 proxies, seeds 0 ... 2: 0.6 takes the output's
-                          // symmetry error 6.9e-3 -> 3.7e-3 at RMSD 3.3e-3 -> 3.5e-3)
+                          // symmetry error 6.9e-3 -> 3.4e-3 at RMSD 3.3e-3 -> 3.7e-3)
   double cutoff = 0.1;    // x the bounding-box diagonal: a vertex whose reflection lies farther
                           // from the surface stays (moves fade out from half of it)
   void validate() const;  // throws UsageError
