@@ -9,17 +9,14 @@ set(SYMREMESH_PARTITION_SOURCES
   src/mirror_map.cpp
   src/vsa_partition.cpp
 )
-# ... and the meshing sources (anchors, chords, triangulation, flips, validity repair, one call).
+# ... and the meshing sources (anchors, chords, the constrained collapses, the vertex fit, one call).
 set(SYMREMESH_MESHING_SOURCES
   src/patch_mesh.cpp
   src/anchors.cpp
-  src/anchor_clusters.cpp
   src/chords.cpp
-  src/triangulate.cpp
-  src/edge_flips.cpp
-  src/edge_removal.cpp
   src/face_intersections.cpp
-  src/mesh_validity.cpp
+  src/box_tree.cpp
+  src/edge_collapse.cpp
   src/vertex_fit.cpp
   src/meshing.cpp
   src/remesh.cpp

@@ -6,7 +6,7 @@
 //
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1]
 //          [--rows table1|beyond|all|bunny,...] [--threads 0] [--samples 100000]
-//          [--symmetrize 0] [--support-distance 0.01] [--anchor-cluster 4] [--needle-angle 10]
+//          [--symmetrize 0] [--support-distance 0.01]
 //          [--blend 0] [--blend-cutoff 0.1] [--seeds 1]
 //
 // Facts a reader needs:
@@ -184,8 +184,6 @@ struct BenchOptions {
   MirrorBlendOptions blend;  // ours: the input's blend towards its mirror image (mirror_blend.h)
   // Ours: how far a mirror image may lie; given, it replaces detection's per-face support.
   std::optional<double> supportDistance;
-  double anchorCluster = MeshingOptions{}.anchorClusterLength;  // ours (meshing.h)
-  double needleAngle = MeshingOptions{}.needleAngle;            // ours (meshing.h)
   int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the targets)
 };
 
@@ -213,7 +211,6 @@ MethodFigures measureCgal(const SurfaceMesh& mesh, const IndexedMesh& input, int
         m.oursOnPartitionSeconds = secondsSince(start);
         m.oursOnPartitionFaces = static_cast<long>(ours.mesh.number_of_faces());
         m.oursOnPartition = evaluate(input, toIndexedMesh(ours.mesh), planes, eval);
-        if (ours.report.fellBackToInput) m.oursOnPartitionRemark = "**meshing fell back to the input**";
       }
     }
     m.ran = true;
@@ -270,8 +267,6 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.convergence = 0.0;
   remesh.meshing.fit.symmetryWeight = o.symmetrize;
   remesh.blend = o.blend;
-  remesh.meshing.anchorClusterLength = o.anchorCluster;
-  remesh.meshing.needleAngle = o.needleAngle;
   if (o.supportDistance) {
     remesh.partition.supportDistance = *o.supportDistance;
     remesh.partition.supportFromPlanes = false;
@@ -293,8 +288,6 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
         row.ours.outputFaces = static_cast<long>(r.mesh.number_of_faces());
         row.ours.evaluation = evaluate(input, toIndexedMesh(r.mesh), errorPlanes, eval);
         for (const std::string& w : r.partition.warnings) row.notes.push_back("ours: " + w);
-        if (r.meshing.fellBackToInput) row.ours.remark = "**meshing fell back to the input**";
-        else if (!r.meshing.valid) row.ours.remark = "meshing report: not valid";
         for (const std::string& n : r.meshing.notes) row.notes.push_back("meshing: " + n);
       }
     }
@@ -471,10 +464,6 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
       << " of the diagonal)";
   if (o.supportDistance)
     s << "; ours with the mirror support distance " << *o.supportDistance << " of the diagonal";
-  if (o.anchorCluster != MeshingOptions{}.anchorClusterLength)
-    s << "; ours with anchor clusters up to " << o.anchorCluster << " x the mean edge length";
-  if (o.needleAngle != MeshingOptions{}.needleAngle)
-    s << "; ours removing needle edges below " << o.needleAngle << " degrees";
   s << "\n\n";
 
   // Timing table.
@@ -618,16 +607,6 @@ int main(int argc, char** argv) {
                  "ours: a face may pair with its mirror image within this x the diagonal "
                  "(given: instead of detection's per-face support)")
       ->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--anchor-cluster", o.anchorCluster,
-                 "ours: corresponding anchor clusters joined by boundaries up to this x the mean "
-                 "edge length merge (0 = off)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
-  app.add_option("--needle-angle", o.needleAngle,
-                 "ours: edge removal of needles whose short edge is below sin(this angle) x the "
-                 "others (degrees, 0 = off)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 30.0));
   app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
       ->capture_default_str()->check(CLI::Range(0.0, 100.0));
   app.add_option("--blend", o.blend.amount,

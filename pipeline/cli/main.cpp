@@ -52,7 +52,7 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   PartitionOptions& p = o.remeshOptions.partition;
   CLI::Option* proxies = cmd->add_option("--proxies,-k", p.proxies, "number of proxies (planar regions)")
       ->check(CLI::Range(1, 1000000))->capture_default_str();
-  CLI::Option* faces = cmd->add_option("--faces", o.targetFaces, "target face count: the proxy count is searched")
+  CLI::Option* faces = cmd->add_option("--faces", o.targetFaces, "face budget: the output has this many faces (within 2 %) where the topology allows")
       ->check(CLI::Range(4, 100000000));
   CLI::Option* error = cmd->add_option("--error", o.targetError,
                                        "target RMSD as a fraction of the bbox diagonal (0.01 = 1 %): the proxy count is searched")
@@ -92,27 +92,8 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
       ->capture_default_str();
   MeshingOptions& m = o.remeshOptions.meshing;
   cmd->add_option("--chord-error", m.chordError,
-                  "secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
+                  "without a budget, secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
       ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
-  cmd->add_option("--anchor-cluster", m.anchorClusterLength,
-                  "unpaired anchors joined by boundaries at most this x the mean edge length long "
-                  "merge with a corresponding cluster across a plane into one point (0 = off)")
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
-  cmd->add_option(
-         "--needle-angle", m.needleAngle,
-         "edge removal: collapse an edge shorter than sin(this angle, degrees) x the other "
-         "two edges of its triangle where the output stays valid and symmetric (0 = off)")
-      ->check(CLI::Range(0.0, 30.0))
-      ->capture_default_str();
-  cmd->add_option("--max-projection", m.maxProjection,
-                  "an anchor or secondary point moves onto its patch planes by at most this x the "
-                  "bbox diagonal (0 = the points stay at their input vertices)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--max-deviation", m.maxDeviation,
-                  "a mesh vertex farther than this x the bbox diagonal from the output gets a point (0 = unchecked)")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--fit-iterations", m.fit.iterations,
                   "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
       ->check(CLI::Range(0, 100))->capture_default_str();

@@ -20,6 +20,9 @@
 namespace symremesh {
 namespace {
 
+// Faces of the budget per proxy of its partition.
+constexpr int kFacesPerProxy = 16;
+
 using Clock = std::chrono::steady_clock;
 
 void checkOutputs(const RunOptions& o) {
@@ -63,24 +66,48 @@ nlohmann::json planesDocument(const std::vector<SymmetryPlane>& planes, const Ru
   return doc;
 }
 
+// The proxy count for a budget of `faces`: few enough that the patch structure needs well under
+// the budget, so the collapses, not the structure, decide where the faces go.
+int proxiesForFaces(int faces, int inputFaces) {
+  const int fpp = std::getenv("FPP") ? std::atoi(std::getenv("FPP")) : kFacesPerProxy;  // EXPERIMENT
+  return std::clamp(faces / fpp, 1, std::max(1, inputFaces));
+}
+
 std::vector<Plane> plainPlanes(const std::vector<SymmetryPlane>& planes) {
   std::vector<Plane> out;
   for (const auto& p : planes) out.push_back(p.plane);
   return out;
 }
 
-// Runs remesh once per candidate proxy count until the target is met (or the step budget is
-// spent) and returns the best run. Face counts grow and errors shrink roughly in proportion to
-// the proxy count, so each step rescales K by the ratio of target to reached value, within the
-// bracket of counts already known to undershoot / overshoot.
+// A face budget: one partition with a proxy count the budget leaves room for, then collapses
+// that stop at the budget (the meshing's targetFaces).
+RemeshResult remeshToFaces(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
+                           const RunOptions& o, const ProgressCallback& progress, nlohmann::json& record) {
+  RemeshOptions ro = o.remeshOptions;
+  ro.partition.proxies = proxiesForFaces(o.targetFaces, static_cast<int>(mesh.number_of_faces()));
+  ro.meshing.targetFaces = o.targetFaces;
+  RemeshResult r = remeshSurface(mesh, planes, ro, progress);
+  record = {{"kind", "faces"},
+            {"requested", o.targetFaces},
+            {"proxies", ro.partition.proxies},
+            {"faces", static_cast<int>(r.mesh.number_of_faces())},
+            {"reached", r.meshing.collapse.reachedTarget}};
+  return r;
+}
+
+// Runs remesh once per candidate proxy count until the error target is met (or the step budget
+// is spent) and returns the best run. Errors shrink roughly in proportion to the proxy count, so
+// each step rescales K by the ratio of reached to target value, within the bracket of counts
+// already known to be too coarse / fine enough.
 RemeshResult remeshToTarget(const SurfaceMesh& mesh, const IndexedMesh& input,
                             const std::vector<SymmetryPlane>& planes, const RunOptions& o,
                             const ProgressCallback& progress, const std::function<void(const std::string&)>& say,
                             nlohmann::json& record) {
   RemeshOptions ro = o.remeshOptions;
   if (o.target == TargetKind::kProxies) return remeshSurface(mesh, planes, ro, progress);
+  if (o.target == TargetKind::kFaces) return remeshToFaces(mesh, planes, o, progress, record);
   const int maxK = std::max(1, static_cast<int>(mesh.number_of_faces()));
-  const bool faces = o.target == TargetKind::kFaces;
+  const bool faces = false;
   EvaluateOptions quick = o.evaluation;
   quick.samples = std::min(quick.samples, 20000);
   quick.selfIntersections = false;
@@ -88,9 +115,9 @@ RemeshResult remeshToTarget(const SurfaceMesh& mesh, const IndexedMesh& input,
   for (const auto& p : planes) plain.push_back(p.plane);
   auto measure = [&](const RemeshResult& r) {
     const IndexedMesh out = toIndexedMesh(r.mesh);
-    return faces ? static_cast<double>(out.numFaces()) : evaluate(input, out, plain, quick).rmsd;
+    return evaluate(input, out, plain, quick).rmsd;
   };
-  int k = faces ? std::clamp(o.targetFaces / 6, 4, maxK) : std::clamp(ro.partition.proxies, 4, maxK);
+  int k = std::clamp(ro.partition.proxies, 4, maxK);
   int below = 0, above = maxK + 1;  // faces: K with too few faces / too many; error: K too coarse / fine enough
   RemeshResult best;
   double bestGap = std::numeric_limits<double>::infinity();
@@ -214,7 +241,7 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
     std::vector<std::string> warnings = remeshed.partition.warnings;
     // Not a simplification: too many proxies for this mesh (a coarse soup, or one of many
     // components, each of which needs a proxy).
-    if (!remeshed.meshing.fellBackToInput && output.numFaces() >= input.numFaces())
+    if (output.numFaces() >= input.numFaces())
       warnings.push_back("the output has " + std::to_string(output.numFaces()) +
                          " faces, no fewer than the input's " + std::to_string(input.numFaces()) +
                          ": fewer proxies would simplify it");
@@ -263,28 +290,22 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                         {"warnings", warnings},
                         {"timings", toJson(remeshed.timings)}};
     const MeshingReport& m = remeshed.meshing;
-    report["meshing"] = {{"chord_error", o.remeshOptions.meshing.chordError},
-                         {"max_deviation", o.remeshOptions.meshing.maxDeviation},
-                         {"max_projection", o.remeshOptions.meshing.maxProjection},
+    const CollapseReport& c = m.collapse;
+    report["meshing"] = {{"target_faces", o.remeshOptions.meshing.targetFaces},
+                         {"chord_error", o.remeshOptions.meshing.chordError},
                          {"anchors", m.anchors},
-                         {"mirrored_anchors", m.mirroredAnchors},
-                         {"anchor_cluster_length", o.remeshOptions.meshing.anchorClusterLength},
-                         {"merged_anchors", m.mergedAnchors},
-                         {"anchor_clusters_dropped", m.clustersDropped},
                          {"secondary_points", m.secondaryPoints},
-                         {"limited_projections", m.limitedProjections},
-                         {"projection_limit_dropped", m.projectionLimitDropped},
-                         {"flips", m.flips},
-                         {"needle_angle", o.remeshOptions.meshing.needleAngle},
-                         {"removed_edges", m.removedEdges},
-                         {"removed_after_fit", m.removedAfterFit},
-                         {"mirrored_removals", m.mirroredRemovals},
-                         {"needles_left", m.needlesLeft},
-                         {"edge_removal_undone", m.edgeRemovalUndone},
-                         {"repairs_added_points", m.repairsAddedPoints},
-                         {"repairs_retriangulated", m.repairsRetriangulated},
-                         {"repairs_full_fallbacks", m.fullFallbacks},
-                         {"repair_rounds", m.repairRounds},
+                         {"paired_vertices", m.pairedVertices},
+                         {"collapse",
+                          {{"input_faces", c.inputFaces},
+                           {"output_faces", c.outputFaces},
+                           {"collapses", c.collapses},
+                           {"mirrored_operations", c.mirroredOperations},
+                           {"structure_faces", c.structureFaces},
+                           {"reached_target", c.reachedTarget},
+                           {"refused_topology", c.refusedTopology},
+                           {"refused_geometry", c.refusedGeometry},
+                           {"refused_intersection", c.refusedIntersection}}},
                          {"fit",
                           {{"steps", m.fit.steps},
                            {"mirror_groups", m.fit.mirrorGroups},
@@ -294,8 +315,6 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                            {"symmetry_weight", o.remeshOptions.meshing.fit.symmetryWeight},
                            {"symmetry_before", m.fit.symmetryBefore},
                            {"symmetry_after", m.fit.symmetryAfter}}},
-                         {"fell_back_to_input", m.fellBackToInput},
-                         {"valid", m.valid},
                          {"notes", m.notes}};
   }
 

@@ -4,7 +4,6 @@
 // edge length), ours is a fraction of the bounding-box diagonal, independent of the tessellation.
 #include "symremesh/remesh/chords.h"
 
-#include "symremesh/remesh/anchor_clusters.h"
 
 #include <algorithm>
 #include <array>
@@ -285,8 +284,7 @@ void matchChords(const PatchMesh& mesh, const MeshPoints& points, ChordSet& chor
 
 void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedralWeight,
                           ChordSet& chords, MeshPoints& points) {
-  // Phase 1: minimum counts: two on closed chords, one on chords sharing both end points (points:
-  // a merged anchor cluster is one).
+  // Phase 1: minimum counts: two on closed chords, one on chords sharing both end points.
   std::map<std::pair<int, int>, int> parallel;
   auto ends = [&](const Chord& chord) {
     const int a = points.pointOfVertex[chord.path.front()],
@@ -294,12 +292,10 @@ void placeSecondaryPoints(const PatchMesh& mesh, double chordError, bool dihedra
     return std::make_pair(std::min(a, b), std::max(a, b));
   };
   for (const Chord& chord : chords.chords)
-    if (!chord.closed() && !collapsedChord(points, chord)) parallel[ends(chord)] += 1;
+    if (!chord.closed()) parallel[ends(chord)] += 1;
 
   for (int c = 0; c < static_cast<int>(chords.chords.size()); ++c) {
     Chord& chord = chords.chords[c];
-    // A chord inside a merged anchor cluster collapses to its point: nothing to split.
-    if (collapsedChord(points, chord)) continue;
     const int last = static_cast<int>(chord.path.size()) - 1;
     std::vector<int> splits;
     if (chord.partner >= 0 && chord.partner < c) {

@@ -32,8 +32,10 @@ bool collinearTriangle(const std::vector<Vec3>& x, const std::array<int, 3>& t) 
   return CGAL::collinear(toPoint3(x[t[0]]), toPoint3(x[t[1]]), toPoint3(x[t[2]]));
 }
 
-// PMP's do_faces_intersect, on vertex indices.
-bool trianglesIntersect(const std::vector<Vec3>& x, const std::array<int, 3>& f, const std::array<int, 3>& g) {
+}  // namespace
+
+bool trianglesIntersect(const std::array<Vec3, 3>& pf, const std::array<int, 3>& f,
+                        const std::array<Vec3, 3>& pg, const std::array<int, 3>& g) {
   int shared = 0, fi = -1, gi = -1;  // the count and one shared corner (its index in f and in g)
   int fShared[3] = {0, 0, 0}, gShared[3] = {0, 0, 0};
   for (int i = 0; i < 3; ++i)
@@ -43,26 +45,35 @@ bool trianglesIntersect(const std::vector<Vec3>& x, const std::array<int, 3>& f,
         fShared[i] = gShared[j] = 1;
         if (fi < 0) fi = i, gi = j;
       }
-  const auto p = [&](int v) { return toPoint3(x[v]); };
+  const auto p = [&](int i) { return toPoint3(pf[i]); };
+  const auto q = [&](int j) { return toPoint3(pg[j]); };
   if (shared >= 3) return true;  // the same triangle twice
   if (shared == 2) {
     // A shared edge ab: they intersect when they fold onto each other.
     int c = -1, d = -1, a = -1, b = -1;
     for (int i = 0; i < 3; ++i) {
-      if (!fShared[i]) c = f[i];
-      if (!gShared[i]) d = g[i];
-      if (fShared[i]) (a < 0 ? a : b) = f[i];
+      if (!fShared[i]) c = i;
+      if (!gShared[i]) d = i;
+      if (fShared[i]) (a < 0 ? a : b) = i;
     }
-    return CGAL::coplanar(p(a), p(b), p(c), p(d)) && CGAL::coplanar_orientation(p(a), p(b), p(c), p(d)) == CGAL::POSITIVE;
+    return CGAL::coplanar(p(a), p(b), p(c), q(d)) &&
+           CGAL::coplanar_orientation(p(a), p(b), p(c), q(d)) == CGAL::POSITIVE;
   }
-  const Kernel::Triangle_3 tf(p(f[0]), p(f[1]), p(f[2])), tg(p(g[0]), p(g[1]), p(g[2]));
+  const Kernel::Triangle_3 tf(p(0), p(1), p(2)), tg(q(0), q(1), q(2));
   if (shared == 1) {
     // A shared corner: the edge opposite it in one triangle meets the other.
-    const Kernel::Segment_3 sf(p(f[(fi + 1) % 3]), p(f[(fi + 2) % 3]));
-    const Kernel::Segment_3 sg(p(g[(gi + 1) % 3]), p(g[(gi + 2) % 3]));
+    const Kernel::Segment_3 sf(p((fi + 1) % 3), p((fi + 2) % 3));
+    const Kernel::Segment_3 sg(q((gi + 1) % 3), q((gi + 2) % 3));
     return CGAL::do_intersect(tf, sg) || CGAL::do_intersect(tg, sf);
   }
   return CGAL::do_intersect(tf, tg);
+}
+
+namespace {
+
+bool trianglesIntersect(const std::vector<Vec3>& x, const std::array<int, 3>& f, const std::array<int, 3>& g) {
+  const std::array<Vec3, 3> pf{x[f[0]], x[f[1]], x[f[2]]}, pg{x[g[0]], x[g[1]], x[g[2]]};
+  return symremesh::trianglesIntersect(pf, f, pg, g);
 }
 
 // The intersecting pairs among `candidates` (normalised f <= g, sorted, unique).

@@ -49,49 +49,6 @@ int findRoot(std::vector<int>& parent, int x) {
   return x;
 }
 
-// Vertex at the mirror image of every vertex (or -1), by hashing quantised positions: with cells
-// four tolerances wide, a match lies in the image's cell or its neighbour towards the nearer side
-// along each axis (eight cells).
-std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane& plane,
-                                double tolerance) {
-  const double cell = 4.0 * tolerance;
-  using Cell = std::array<std::int64_t, 3>;
-  auto cellOf = [cell](const Vec3& p) {
-    return Cell{static_cast<std::int64_t>(std::floor(p.x() / cell)),
-                static_cast<std::int64_t>(std::floor(p.y() / cell)),
-                static_cast<std::int64_t>(std::floor(p.z() / cell))};
-  };
-  auto hash = [](const Cell& c) {
-    return static_cast<std::uint64_t>(c[0]) * 73856093ULL ^ static_cast<std::uint64_t>(c[1]) * 19349663ULL ^
-           static_cast<std::uint64_t>(c[2]) * 83492791ULL;
-  };
-  std::unordered_multimap<std::uint64_t, int> grid;
-  grid.reserve(positions.size() * 2);
-  for (int v = 0; v < static_cast<int>(positions.size()); ++v) grid.emplace(hash(cellOf(positions[v])), v);
-  std::vector<int> mirror(positions.size(), -1);
-  for (int v = 0; v < static_cast<int>(positions.size()); ++v) {
-    const Vec3 r = plane.reflectPoint(positions[v]);
-    const Cell base = cellOf(r);
-    Cell step{};
-    for (int i = 0; i < 3; ++i) step[i] = r[i] / cell - std::floor(r[i] / cell) < 0.5 ? -1 : 1;
-    double best = tolerance;
-    for (int corner = 0; corner < 8; ++corner) {
-      Cell c = base;
-      for (int i = 0; i < 3; ++i)
-        if (corner & (1 << i)) c[i] += step[i];
-      auto range = grid.equal_range(hash(c));
-      for (auto it = range.first; it != range.second; ++it) {
-        const double d = (positions[it->second] - r).norm();
-        if (d < best || (d == best && mirror[v] >= 0 && it->second < mirror[v]) || (d == best && mirror[v] < 0)) {
-          best = d;
-          mirror[v] = it->second;
-        }
-      }
-    }
-  }
-  return mirror;
-}
-
 // The neighbouring patch sharing most edges (the lowest index among equals); `shared` is not empty.
 int mostShared(const std::map<int, int>& shared) {
   auto best = shared.begin();
@@ -347,6 +304,46 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
 }
 
 }  // namespace
+
+std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane& plane,
+                                double tolerance) {
+  const double cell = 4.0 * tolerance;
+  using Cell = std::array<std::int64_t, 3>;
+  auto cellOf = [cell](const Vec3& p) {
+    return Cell{static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                static_cast<std::int64_t>(std::floor(p.y() / cell)),
+                static_cast<std::int64_t>(std::floor(p.z() / cell))};
+  };
+  auto hash = [](const Cell& c) {
+    return static_cast<std::uint64_t>(c[0]) * 73856093ULL ^ static_cast<std::uint64_t>(c[1]) * 19349663ULL ^
+           static_cast<std::uint64_t>(c[2]) * 83492791ULL;
+  };
+  std::unordered_multimap<std::uint64_t, int> grid;
+  grid.reserve(positions.size() * 2);
+  for (int v = 0; v < static_cast<int>(positions.size()); ++v) grid.emplace(hash(cellOf(positions[v])), v);
+  std::vector<int> mirror(positions.size(), -1);
+  for (int v = 0; v < static_cast<int>(positions.size()); ++v) {
+    const Vec3 r = plane.reflectPoint(positions[v]);
+    const Cell base = cellOf(r);
+    Cell step{};
+    for (int i = 0; i < 3; ++i) step[i] = r[i] / cell - std::floor(r[i] / cell) < 0.5 ? -1 : 1;
+    double best = tolerance;
+    for (int corner = 0; corner < 8; ++corner) {
+      Cell c = base;
+      for (int i = 0; i < 3; ++i)
+        if (corner & (1 << i)) c[i] += step[i];
+      auto range = grid.equal_range(hash(c));
+      for (auto it = range.first; it != range.second; ++it) {
+        const double d = (positions[it->second] - r).norm();
+        if (d < best || (d == best && mirror[v] >= 0 && it->second < mirror[v]) || (d == best && mirror[v] < 0)) {
+          best = d;
+          mirror[v] = it->second;
+        }
+      }
+    }
+  }
+  return mirror;
+}
 
 PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction, bool mirrorLabels) {
   PatchMesh pm;

@@ -37,13 +37,8 @@ RemeshResult remeshSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPl
         "the blend towards the mirror image needs a plane; without one it did not run");
   MeshingResult meshing = extractMesh(result.partition.partition, options.meshing, progress);
   result.mesh = std::move(meshing.mesh);
-  if (blend && meshing.report.fellBackToInput) {
-    // The fallback is the input as given, not the blended surface the meshing saw.
-    result.mesh = mesh;
-    meshing.facePairedPlanes.assign(mesh.number_of_faces(), 0);
-    meshing.report.notes.push_back("the fallback output is the input before the blend");
-  }
   result.meshing = std::move(meshing.report);
+  result.faceProxy = std::move(meshing.faceProxy);
   result.facePairedPlanes = std::move(meshing.facePairedPlanes);
   if (blend) result.timings.push_back({"mirror blend", blendSeconds});
   result.timings.insert(result.timings.end(), result.partition.timings.begin(),

@@ -19,8 +19,6 @@ symremesh_add_test(remesh_meshing_tests
   SOURCES
     meshing_test_partition.cpp
     anchors_test.cpp
-    triangulate_test.cpp
-    edge_removal_test.cpp
     meshing_test.cpp
     vertex_fit_test.cpp
     face_intersections_test.cpp

@@ -1,4 +1,5 @@
 // Anchors, correspondences, chords and secondary points on planted partitions.
+#include "meshing_checks.h"
 #include "meshing_test_partition.h"
 #include "shapes.h"
 
@@ -274,8 +275,7 @@ TEST(Chords, AMirrorAnchorAddedToACycleSplitsTheChordItLiesOn) {
   }
   EXPECT_EQ(chordEdges, 4u * 6u * 2u + 6u) << "every border and patch boundary edge once";
   const MeshingResult r = extractMesh(partition, MeshingOptions{});
-  EXPECT_TRUE(r.report.valid);
-  EXPECT_FALSE(r.report.fellBackToInput);
+  expectValidOutput(toIndexedMesh(partition.split.mesh), r.mesh);
 }
 
 TEST(Chords, CorrespondingChordsGetMirroredSecondaryPoints) {

@@ -6,7 +6,6 @@
 
 #include "symremesh/core/surface_mesh.h"
 #include "symremesh/remesh/face_intersections.h"
-#include "symremesh/remesh/mesh_validity.h"
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
@@ -104,30 +103,6 @@ TEST(FaceIntersections, IncrementalEqualsFull) {
   }
   EXPECT_GT(changes, 0);
   EXPECT_EQ(incremental.update(x), intersectingTriangles(x, base.triangles));  // nothing moved
-}
-
-TEST(SelfIntersectsNear, FindsTheInputsIntersectionsOnlyNearTheRegions) {
-  // A clean sphere at the origin, and two spheres that pass through each other around x = 10
-  // (their surfaces cross on the circle x = 10.5, y² + z² = 0.75).
-  RigidMotion left, right;
-  left.translation = Vec3(10.0, 0.0, 0.0);
-  right.translation = Vec3(11.0, 0.0, 0.0);
-  const IndexedMesh sphere = icosphere(3);
-  const SurfaceMesh mesh = toSurfaceMesh(
-      combined(sphere, combined(transformed(sphere, left), transformed(sphere, right))));
-  ASSERT_TRUE(CGAL::Polygon_mesh_processing::does_self_intersect(mesh));
-  using Region = std::array<Vec3, 2>;
-  const Region cleanSphere{Vec3(-1.0, -1.0, -1.0), Vec3(1.0, 1.0, 1.0)};
-  const Region crossing{Vec3(10.4, 0.8, -0.1), Vec3(10.6, 0.9, 0.1)};  // on the circle
-  const Region top{Vec3(9.95, 0.95, -0.05), Vec3(10.05, 1.05, 0.05)};  // the left one's top
-  EXPECT_FALSE(selfIntersectsNear(mesh, {}, 1.0));
-  EXPECT_FALSE(selfIntersectsNear(mesh, {cleanSphere}, 0.5));
-  EXPECT_TRUE(selfIntersectsNear(mesh, {crossing}, 0.0));
-  EXPECT_TRUE(selfIntersectsNear(mesh, {cleanSphere, crossing}, 0.0));
-  // The left sphere's top is outside the right one, 0.5 from where they cross...
-  EXPECT_FALSE(selfIntersectsNear(mesh, {top}, 0.2));
-  // ... until the margin reaches it.
-  EXPECT_TRUE(selfIntersectsNear(mesh, {top}, 0.6));
 }
 
 }  // namespace

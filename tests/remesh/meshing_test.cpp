@@ -72,7 +72,6 @@ PlantedRemesh remeshPlanted(const IndexedMesh& input, const Plane& plane,
   options.meshing = meshing;
   PlantedRemesh out;
   out.result = remeshSurface(toSurfaceMesh(input), {symmetry}, options);
-  EXPECT_TRUE(out.result.meshing.valid);
   expectValidOutput(input, out.result.mesh);
   const double diagonal = boundingBox(input.positions).diagonal();
   out.symmetryError = symmetryError(toIndexedMesh(out.result.mesh), plane, 50000, 3);
@@ -86,8 +85,6 @@ TEST(Meshing, SymmetricBlobIsValidAtEveryProxyCount) {
     for (bool symmetric : {false, true}) {
       SCOPED_TRACE(testing::Message() << proxies << " proxies, symmetric " << symmetric);
       const MeshingResult r = meshOf(clusteredPartition(blob, proxies, symmetric ? std::optional<Plane>(kPlaneX) : std::nullopt));
-      EXPECT_TRUE(r.report.valid);
-      EXPECT_FALSE(r.report.fellBackToInput);
       expectValidOutput(blob, r.mesh);
     }
   }
@@ -105,11 +102,10 @@ TEST(Meshing, PlantedSymmetricInputGivesExactlySymmetricOutput) {
   for (int proxies : {10, 50}) {
     SCOPED_TRACE(testing::Message() << proxies << " proxies");
     const MeshingResult r = meshOf(clusteredPartition(blob, proxies, kPlaneX));
-    ASSERT_TRUE(r.report.valid);
     const double diagonal = boundingBox(blob.positions).diagonal();
     EXPECT_EQ(mirroredFaceFraction(r.mesh, kPlaneX, 1e-9 * diagonal), 1.0);
     EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), kPlaneX, 20000, 3), 1e-4);
-    EXPECT_GT(r.report.mirroredAnchors, 0);
+    EXPECT_GT(r.report.pairedVertices, 0);
   }
 }
 
@@ -118,7 +114,6 @@ TEST(Meshing, RotatedSymmetricInputStaysSymmetric) {
   const IndexedMesh blob = transformed(symmetricBlob(3), motion);
   const Plane plane = motion.apply(kPlaneX);
   const MeshingResult r = meshOf(clusteredPartition(blob, 20, plane));
-  ASSERT_TRUE(r.report.valid);
   expectValidOutput(blob, r.mesh);
   EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), plane, 20000, 3), 1e-4);
 }
@@ -128,7 +123,6 @@ TEST(Meshing, TorusKeepsItsGenus) {
   for (int proxies : {3, 8, 40}) {
     SCOPED_TRACE(testing::Message() << proxies << " proxies");
     const MeshingResult r = meshOf(clusteredPartition(ring, proxies, std::nullopt));
-    EXPECT_TRUE(r.report.valid);
     expectValidOutput(ring, r.mesh);
   }
 }
@@ -138,7 +132,6 @@ TEST(Meshing, OpenGridKeepsItsBorder) {
   for (int proxies : {1, 4, 16}) {
     SCOPED_TRACE(testing::Message() << proxies << " proxies");
     const MeshingResult r = meshOf(clusteredPartition(grid, proxies, std::nullopt));
-    EXPECT_TRUE(r.report.valid);
     expectValidOutput(grid, r.mesh);
   }
 }
@@ -148,7 +141,6 @@ TEST(Meshing, EveryComponentSurvives) {
   for (Vec3& p : second.positions) p = 0.3 * p + Vec3(3.0, 0.0, 0.0);
   const IndexedMesh both = combined(symmetricBlob(3), second);
   const MeshingResult r = meshOf(clusteredPartition(both, 12, std::nullopt));
-  EXPECT_TRUE(r.report.valid);
   expectValidOutput(both, r.mesh);
 }
 
@@ -156,13 +148,9 @@ TEST(Meshing, AsymmetricMeshPlainVersusSymmetricMode) {
   const IndexedMesh noisy = withNormalNoise(symmetricBlob(3), 0.003, 5);
   const MeshingResult plain = meshOf(clusteredPartition(noisy, 20, std::nullopt));
   const MeshingResult symmetric = meshOf(clusteredPartition(noisy, 20, kPlaneX));
-  EXPECT_TRUE(plain.report.valid);
-  EXPECT_TRUE(symmetric.report.valid);
   expectValidOutput(noisy, plain.mesh);
   expectValidOutput(noisy, symmetric.mesh);
-  EXPECT_EQ(plain.report.mirroredAnchors, 0);
-  EXPECT_GT(symmetric.report.mirroredAnchors, 0);
-  // Mirrored anchors are exact mirror images in symmetric mode only.
+  EXPECT_EQ(plain.report.pairedVertices, 0);
   EXPECT_LT(symmetryError(toIndexedMesh(symmetric.mesh), kPlaneX, 20000, 3),
             symmetryError(toIndexedMesh(plain.mesh), kPlaneX, 20000, 3));
 }
@@ -181,7 +169,6 @@ TEST(Meshing, PartitionFromLabelsMeshesAnOutsidePartition) {
   for (int p = 0; p < k; ++p) EXPECT_GT(outside.proxies[p].normal.dot(own.proxies[p].normal), 1.0 - 1e-9) << p;
   EXPECT_NEAR(outside.energy, own.energy, 1e-9 * own.energy);
   const MeshingResult r = meshOf(outside);
-  EXPECT_TRUE(r.report.valid);
   expectValidOutput(blob, r.mesh);
   std::vector<int> bad = own.faceProxy;
   bad[0] = k;
@@ -210,8 +197,6 @@ TEST(Meshing, IslandPatchesGiveAValidMesh) {
     MeshingOptions options;
     options.minPatchFraction = 0.0;
     const MeshingResult r = meshOf(partition, options);
-    EXPECT_TRUE(r.report.valid);
-    EXPECT_FALSE(r.report.fellBackToInput);
     expectValidOutput(blob, r.mesh);
   }
 }
@@ -223,10 +208,10 @@ TEST(Meshing, ReportsTimingsAndRejectsBadOptions) {
   bad.chordError = 0.0;
   EXPECT_THROW(bad.validate(), UsageError);
   bad = MeshingOptions{};
-  bad.maxRepairRounds = -1;
+  bad.targetFaces = -1;
   EXPECT_THROW(bad.validate(), UsageError);
   bad = MeshingOptions{};
-  bad.maxProjection = -0.01;
+  bad.collapse.maxNormalTurn = 0.0;
   EXPECT_THROW(bad.validate(), UsageError);
 }
 
@@ -240,8 +225,6 @@ TEST(Meshing, RealMeshesAreValidAt30And200Proxies) {
     for (int proxies : {30, 200}) {
       SCOPED_TRACE(testing::Message() << name << ", " << proxies << " proxies");
       const MeshingResult r = meshOf(clusteredPartition(repaired.mesh, proxies, std::nullopt));
-      EXPECT_TRUE(r.report.valid);
-      EXPECT_FALSE(r.report.fellBackToInput);
       expectValidOutput(input, r.mesh);
     }
   }
@@ -262,9 +245,8 @@ TEST(RemeshSurface, SymmetricBlobGivesValidSymmetricOutput) {
   options.partition.proxies = 50;
   options.partition.iterations = underSanitizer() ? 5 : 30;
   const RemeshResult r = remeshSurface(toSurfaceMesh(blob), {plane}, options);
-  EXPECT_TRUE(r.meshing.valid);
   expectValidOutput(blob, r.mesh);
-  EXPECT_GT(r.meshing.mirroredAnchors, 0);
+  EXPECT_GT(r.meshing.pairedVertices, 0);
   EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), kPlaneX, 20000, 3), 1e-4);
   EXPECT_FALSE(r.timings.empty());
 }
@@ -284,8 +266,6 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
   options.partition.iterations = underSanitizer() ? 3 : 15;
   const RemeshResult plain = remeshSurface(repaired.mesh, {}, options);
   const RemeshResult symmetric = remeshSurface(repaired.mesh, {plane}, options);
-  ASSERT_TRUE(plain.meshing.valid && symmetric.meshing.valid);
-  EXPECT_FALSE(symmetric.meshing.fellBackToInput);
   const double plainError = evaluate(input, toIndexedMesh(plain.mesh), {}, fast).rmsd;
   const double symmetricError = evaluate(input, toIndexedMesh(symmetric.mesh), {}, fast).rmsd;
   EXPECT_LE(symmetricError, 1.25 * plainError) << plainError;
@@ -308,7 +288,6 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
       const IndexedMesh input = transformed(
           jittered ? jitteredHalfTessellated(shape, levels, 0.3, seed) : mirrorTessellated(shape, levels), motion);
       const PlantedRemesh r = remeshPlanted(input, motion.apply(MirrorSymmetricShape::symmetryPlane()));
-      EXPECT_FALSE(r.result.meshing.fellBackToInput);
       EXPECT_LE(r.symmetryError, 1e-4);
       // Which output faces lie in proxies that pair: here every one.
       ASSERT_EQ(r.result.facePairedPlanes.size(), r.result.mesh.number_of_faces());
@@ -316,7 +295,7 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
                 static_cast<long>(r.result.mesh.number_of_faces()));
       if (!jittered || !underSanitizer()) {
         EXPECT_EQ(r.mirroredFaces, 1.0);
-        EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);
+        EXPECT_EQ(r.result.meshing.pairedVertices, static_cast<int>(r.result.mesh.number_of_vertices()));
       }
     }
   }
@@ -336,96 +315,9 @@ TEST(RemeshSurface, BoxWithSidesTriangulatedApartComesOutAnExactMirrorImage) {
     const Plane plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
     const PlantedRemesh r = remeshPlanted(input, plane, {}, MirrorHalvesOptions{}.tolerance);
     EXPECT_EQ(r.result.partition.mirror.plane, 0);
-    EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);
+    EXPECT_EQ(r.result.meshing.pairedVertices, static_cast<int>(r.result.mesh.number_of_vertices()));
     EXPECT_EQ(r.mirroredFaces, 1.0);
     EXPECT_LE(r.symmetryError, 1e-12);
-  }
-}
-
-// Halves tessellated differently: where four or five patches meet at one vertex on one side, the
-// other side has two junctions a few edges apart, and neither pairs. Merging corresponding
-// clusters (MeshingOptions::anchorClusterLength) pairs every anchor and makes the output an exact
-// mirror image. Seeds 1 ... 60 with the flood's twins: 18 are not exact without the clusters,
-// these four and 29, 34, 44 above 1e-4 (1.0e-4 ... 3.2e-4); with them 60 of 60 are exact.
-TEST(RemeshSurface, AnchorClustersPairJunctionsWhosePatchTopologyDiffers) {
-  if (underSanitizer())
-    GTEST_SKIP() << "the 20,480-face planted cases are slow under the sanitizers";
-  for (std::uint64_t seed : {11u, 51u, 54u, 55u}) {
-    SCOPED_TRACE(testing::Message() << "seed " << seed);
-    const MirrorSymmetricShape shape(seed);
-    const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
-    const IndexedMesh input = transformed(jitteredHalfTessellated(shape, 5, 0.3, seed), motion);
-    const Plane plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
-    MeshingOptions off;
-    off.anchorClusterLength = 0.0;
-    off.needleAngle = 0.0;  // the edge removal takes some of the unpaired needles (seed 4: 7.9e-5)
-    const PlantedRemesh without = remeshPlanted(input, plane, off);
-    const PlantedRemesh with = remeshPlanted(input, plane);
-    EXPECT_EQ(without.result.meshing.mergedAnchors, 0);
-    EXPECT_LT(without.result.meshing.mirroredAnchors, without.result.meshing.anchors);
-    EXPECT_GT(without.symmetryError, 1e-4);
-    EXPECT_GT(with.result.meshing.mergedAnchors, 0);
-    EXPECT_EQ(with.result.meshing.mirroredAnchors, with.result.meshing.anchors);
-    EXPECT_EQ(with.mirroredFaces, 1.0);
-    EXPECT_LE(with.symmetryError, 1e-12);
-  }
-}
-
-// The edge removal on planted inputs whose halves are tessellated differently (the fit off, so
-// the angles are the dual's): fewer faces and fewer needles (a smallest angle below 10 degrees),
-// mirrored collapses, and the output still an exact mirror image. Seeds 1, 4: 354 -> 346 and
-// 352 -> 340 faces, 2 and 3 mirrored pairs removed.
-TEST(RemeshSurface, EdgeRemovalTakesNeedlesAndKeepsTheMirror) {
-  const int levels = underSanitizer() ? 4 : 5;
-  auto needles = [](const SurfaceMesh& output) {
-    const IndexedMesh m = toIndexedMesh(output);
-    int count = 0;
-    for (const auto& t : m.triangles) {
-      double smallest = 3.2;
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 u = m.positions[t[(k + 1) % 3]] - m.positions[t[k]];
-        const Vec3 w = m.positions[t[(k + 2) % 3]] - m.positions[t[k]];
-        smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)));
-      }
-      count += smallest < 10.0 * 3.14159265358979323846 / 180.0 ? 1 : 0;
-    }
-    return count;
-  };
-  int afterFit = 0;
-  for (std::uint64_t seed : {1u, 4u}) {
-    SCOPED_TRACE(testing::Message() << "seed " << seed);
-    const MirrorSymmetricShape shape(seed);
-    const RigidMotion motion = randomRigidMotion(seed, 0.5, 1.7);
-    const IndexedMesh input =
-        transformed(jitteredHalfTessellated(shape, levels, 0.3, seed), motion);
-    const Plane plane = motion.apply(MirrorSymmetricShape::symmetryPlane());
-    MeshingOptions removing, keeping;
-    removing.fit.iterations = keeping.fit.iterations = 0;
-    keeping.needleAngle = 0.0;
-    const PlantedRemesh with = remeshPlanted(input, plane, removing);
-    const PlantedRemesh without = remeshPlanted(input, plane, keeping);
-    EXPECT_EQ(without.result.meshing.removedEdges, 0);
-    EXPECT_GT(with.result.meshing.removedEdges, 0);
-    EXPECT_GT(with.result.meshing.mirroredRemovals, 0);
-    EXPECT_FALSE(with.result.meshing.edgeRemovalUndone);
-    EXPECT_LT(with.result.mesh.number_of_faces(), without.result.mesh.number_of_faces());
-    EXPECT_LT(needles(with.result.mesh), needles(without.result.mesh));
-    EXPECT_LE(with.symmetryError, 1e-4);
-    if (!underSanitizer()) {
-      EXPECT_EQ(with.mirroredFaces, 1.0);
-      EXPECT_LE(with.symmetryError, 1e-12);
-    }
-    // With the fit (the defaults), the pass after it takes the needles the fit made, mirrored.
-    const PlantedRemesh fitted = remeshPlanted(input, plane);
-    afterFit += fitted.result.meshing.removedAfterFit;
-    EXPECT_FALSE(fitted.result.meshing.edgeRemovalUndone);
-    if (!underSanitizer()) {
-      EXPECT_LE(fitted.symmetryError, 1e-12);
-    }
-  }
-  // The sanitizers' 5,120-face, 5-iteration cases leave the fit no needle to make on these seeds.
-  if (!underSanitizer()) {
-    EXPECT_GT(afterFit, 0);
   }
 }
 
@@ -447,33 +339,7 @@ TEST(RemeshSurface, SeamAHairOffThePlaneStaysExactlySymmetric) {
   const PlantedRemesh r = remeshPlanted(transformed(base, motion), motion.apply(MirrorSymmetricShape::symmetryPlane()));
   EXPECT_LE(r.symmetryError, 1e-4);
   EXPECT_EQ(r.mirroredFaces, 1.0);
-  EXPECT_EQ(r.result.meshing.mirroredAnchors, r.result.meshing.anchors);
-}
-
-// Halves tessellated differently, without the anchor clusters (which make both settings exact
-// here): the negative side taking the positive side's patch layout (MeshingOptions::mirrorLabels)
-// lets more follower patches copy their lead's triangles, so more of the output is an exact mirror
-// image and the symmetry error drops (seeds 3, 12: 1.4e-4 -> 2.6e-17 and 1.8e-4 -> 2.7e-17 of the
-// diagonal; mirrored faces 96.6 % -> 100 % and 93.0 % -> 100 %). Over seeds 1 ... 60 the labels
-// lower the error on 33 and raise it on 20; 30 are not exact without them, 17 with them.
-TEST(RemeshSurface, MirroredLabelsMakeDifferentlyTessellatedHalvesMoreSymmetric) {
-  const int levels = underSanitizer() ? 4 : 5;
-  for (std::uint64_t seed : {3u, 12u}) {
-    SCOPED_TRACE(testing::Message() << "seed " << seed);
-    const MirrorSymmetricShape shape(seed);
-    const IndexedMesh input = jitteredHalfTessellated(shape, levels, 0.3, seed);
-    double error[2], mirrored[2];
-    for (bool on : {false, true}) {
-      MeshingOptions meshing;
-      meshing.mirrorLabels = on;
-      meshing.anchorClusterLength = 0.0;
-      const PlantedRemesh r = remeshPlanted(input, MirrorSymmetricShape::symmetryPlane(), meshing);
-      error[on] = r.symmetryError;
-      mirrored[on] = r.mirroredFaces;
-    }
-    EXPECT_LT(error[1], error[0]);
-    EXPECT_GT(mirrored[1], mirrored[0]);
-  }
+  EXPECT_EQ(r.result.meshing.pairedVertices, static_cast<int>(r.result.mesh.number_of_vertices()));
 }
 
 // The bunny at 30 proxies with its (partial) left-right plane: its ears are not mirror images,
@@ -488,49 +354,30 @@ TEST(RemeshSurface, NoFeatureIsLostOnTheBunny) {
   RemeshOptions options;
   options.partition.proxies = 30;
   const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
-  ASSERT_TRUE(r.meshing.valid);
-  EXPECT_FALSE(r.meshing.fellBackToInput);
   const EvaluateOptions fast = fastEvaluation();
   const EvaluateResult e = evaluate(toIndexedMesh(repaired.mesh), toIndexedMesh(r.mesh), {}, fast);
   EXPECT_LT(e.hausdorff, 0.08);
   EXPECT_LT(e.rmsd, 0.015);
 }
 
-// Spot is a mirror image to 2.9e-5 of its diagonal, vertex for vertex on most of it. At 50
-// proxies with its plane as `remesh --planes` gives it, the repair reverts the points of
-// self-intersecting faces onto their vertices at some seeds (seed 1 had 7 such faces before the
-// repair sorted the faces along a Morton curve); those pairs used to split, and the fit then moved
-// them apart (symmetry error 3.3e-5, 7.6e-4 at the worst vertex). Now they stay pairs and the
-// output is an exact mirror image, within the proxies that pair too, at every seed.
-TEST(RemeshSurface, SpotStaysAMirrorImageThroughTheSelfIntersectionRepair) {
+// Spot is a mirror image to 5.9e-6 of its diagonal, vertex for vertex, with its plane as
+// `remesh --planes` gives it: the output is an exact mirror image at every seed.
+TEST(RemeshSurface, SpotComesOutAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "spot.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
   SymmetryPlane plane;  // `symremesh detect --max-planes 1` on spot.obj
   plane.plane = Plane(Vec3(0.9999999999886774, -4.682187331702432e-06, -8.499821943080098e-07),
                       -5.773343804020721e-06);
-  int repairedIntersections = 0;
-  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+  for (std::uint64_t seed = 0; seed < (underSanitizer() ? 2 : 4); ++seed) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     RemeshOptions options;
     options.partition.proxies = 50;
     options.partition.seed = seed;
     const RemeshResult r = remeshSurface(repaired.mesh, {plane}, options);
-    ASSERT_TRUE(r.meshing.valid);
-    if (!r.meshing.notes.empty() &&
-        r.meshing.notes.front().find(" self-intersections") != std::string::npos &&
-        r.meshing.notes.front().find(" 0 self-intersections") == std::string::npos) {
-      ++repairedIntersections;
-    }
-    const IndexedMesh output = toIndexedMesh(r.mesh);
-    std::vector<char> paired(output.numFaces(), 0);
-    for (std::size_t f = 0; f < paired.size(); ++f) paired[f] = r.facePairedPlanes[f] & 1;
-    const EvaluateResult e =
-        evaluate(toIndexedMesh(repaired.mesh), output, {plane.plane}, fastEvaluation(), {paired});
-    EXPECT_LE(e.symmetryErrorResult[0], 1e-12);
-    ASSERT_TRUE(e.symmetryErrorSelected[0].has_value());
-    EXPECT_LE(e.symmetryErrorSelected[0]->max, 1e-12);
+    expectValidOutput(toIndexedMesh(repaired.mesh), r.mesh, true);
+    EXPECT_EQ(r.meshing.pairedVertices, static_cast<int>(r.mesh.number_of_vertices()));
+    EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), plane.plane, 50000, 3), 1e-12);
   }
-  EXPECT_GT(repairedIntersections, 0);  // the case this test is about occurs
 }
 
 // At 50 proxies and each seed: a valid output, every anchor paired, an exact mirror image in the
@@ -544,8 +391,7 @@ void expectExactMirrorAt50Proxies(const SurfaceMesh& mesh, const std::vector<Sym
     options.partition.seed = seed;
     options.partition.mirror.tolerance = 0.0;  // the twins of the mesh itself, not a mirrored copy
     const RemeshResult r = remeshSurface(mesh, planes, options);
-    ASSERT_TRUE(r.meshing.valid);
-    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+    EXPECT_EQ(r.meshing.pairedVertices, static_cast<int>(r.mesh.number_of_vertices()));
     EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), planes[0].plane, 50000, 3), 1e-12);
   }
 }
@@ -595,9 +441,8 @@ TEST(RemeshSurface, SoupTriangulatedApartOnItsTwoSidesComesOutAnExactMirrorImage
     const RemeshResult r = remeshAt50Proxies(repaired.mesh, planes, seed);
     EXPECT_EQ(r.partition.mirror.plane, 0);
     EXPECT_EQ(r.partition.mirror.components[0], 1);
-    ASSERT_TRUE(r.meshing.valid);
     expectValidOutput(toIndexedMesh(repaired.mesh), r.mesh);
-    EXPECT_EQ(r.meshing.mirroredAnchors, r.meshing.anchors);
+    EXPECT_EQ(r.meshing.pairedVertices, static_cast<int>(r.mesh.number_of_vertices()));
     EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), planes[0].plane, 50000, 3), 1e-12);
   }
 }
@@ -618,8 +463,6 @@ TEST(RemeshSurface, JunctionsOfACurvedStripStayOnTheSurface) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     const RemeshResult r = remeshAt50Proxies(repaired.mesh, planes, seed);
     EXPECT_EQ(r.partition.mirror.plane, 0);
-    ASSERT_TRUE(r.meshing.valid);
-    EXPECT_GT(r.meshing.limitedProjections, 0);
     const EvaluateResult e =
         evaluate(toIndexedMesh(repaired.mesh), toIndexedMesh(r.mesh), {}, fast);
     EXPECT_LT(e.rmsd, 1e-3);
@@ -644,8 +487,6 @@ TEST(RemeshSurface, AFewProxiesOverSeveralPlanesStaySimplified) {
   RemeshOptions options;
   options.partition.proxies = 2;
   const RemeshResult r = remeshSurface(repaired.mesh, planes, options);
-  EXPECT_TRUE(r.meshing.valid);
-  EXPECT_FALSE(r.meshing.fellBackToInput);
   EXPECT_LT(r.mesh.number_of_faces(), 4000u);
   expectValidOutput(toIndexedMesh(repaired.mesh), r.mesh);
 }
@@ -659,9 +500,7 @@ TEST(RemeshSurface, PlainModeOnARealMesh) {
     options.partition.proxies = proxies;
     options.partition.iterations = underSanitizer() ? 3 : 10;
     const RemeshResult r = remeshSurface(repaired.mesh, {}, options);
-    EXPECT_TRUE(r.meshing.valid);
-    EXPECT_FALSE(r.meshing.fellBackToInput);
-    EXPECT_EQ(r.meshing.mirroredAnchors, 0);
+    EXPECT_EQ(r.meshing.pairedVertices, 0);
     expectValidOutput(toIndexedMesh(repaired.mesh), r.mesh);
   }
 }

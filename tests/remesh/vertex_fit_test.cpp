@@ -182,14 +182,11 @@ TEST(VertexFit, InRemeshLowersTheRmsdAndKeepsTheOutputExactlySymmetric) {
   without.meshing.fit.iterations = 0;
   const RemeshResult fitted = remeshSurface(toSurfaceMesh(blob), {symmetry}, options);
   const RemeshResult planar = remeshSurface(toSurfaceMesh(blob), {symmetry}, without);
-  ASSERT_TRUE(fitted.meshing.valid);
   expectValidOutput(blob, fitted.mesh);
   EXPECT_GT(fitted.meshing.fit.steps, 0);
   EXPECT_EQ(planar.meshing.fit.steps, 0);
-  // The fit moves vertices only; the edge removal's pass after it takes two faces per point of
-  // this closed blob.
-  EXPECT_EQ(fitted.mesh.number_of_faces() + 2 * fitted.meshing.removedAfterFit,
-            planar.mesh.number_of_faces());
+  // The fit moves vertices only.
+  EXPECT_EQ(fitted.mesh.number_of_faces(), planar.mesh.number_of_faces());
   const double diagonal = boundingBox(blob.positions).diagonal();
   EXPECT_EQ(mirroredFaceFraction(fitted.mesh, kPlaneX, 1e-9 * diagonal), 1.0);
   EXPECT_LT(rmsd(blob, toIndexedMesh(fitted.mesh)), 0.9 * rmsd(blob, toIndexedMesh(planar.mesh)));

@@ -27,8 +27,7 @@ struct MeshPoint {
 
 struct MeshPoints {
   std::vector<MeshPoint> points;
-  std::vector<int> pointOfVertex;  // per mesh vertex: its point or -1 (the vertices of a merged
-                                   // anchor cluster share one; its `vertex` is one of them)
+  std::vector<int> pointOfVertex;  // per mesh vertex: its point or -1
 
   int size() const { return static_cast<int>(points.size()); }
   int add(int vertex, const Vec3& position, PointKind kind);

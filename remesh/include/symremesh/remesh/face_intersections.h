@@ -18,6 +18,11 @@
 
 namespace symremesh {
 
+// Whether triangles f and g (vertex indices, corners at pf and pg) intersect by the rules above;
+// shared corners are told by their indices.
+bool trianglesIntersect(const std::array<Vec3, 3>& pf, const std::array<int, 3>& f,
+                        const std::array<Vec3, 3>& pg, const std::array<int, 3>& g);
+
 // The intersecting pairs (f, g), f <= g, sorted.
 std::vector<std::pair<int, int>> intersectingTriangles(const std::vector<Vec3>& positions,
                                                        const std::vector<std::array<int, 3>>& triangles);

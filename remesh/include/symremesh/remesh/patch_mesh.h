@@ -55,6 +55,10 @@ struct PatchMesh {
   Vec3 reflect(int plane, const Vec3& p) const { return planes[plane].reflectPoint(p); }
 };
 
+// The vertex at the mirror image of every vertex in `plane` within `tolerance` (itself on the
+// plane), or -1; by hashing quantised positions, O(n).
+std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane& plane, double tolerance);
+
 // Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex.
 constexpr double kMirrorVertexTolerance = 1e-7;
 

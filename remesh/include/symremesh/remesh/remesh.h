@@ -26,6 +26,7 @@ struct RemeshResult {
   PartitionResult partition;
   MeshingReport meshing;
   MirrorBlendReport blend;                      // what the blend moved (amount 0: it did not run)
+  std::vector<int> faceProxy;                   // per face of `mesh` (MeshingResult)
   std::vector<std::uint32_t> facePairedPlanes;  // per face of `mesh` (MeshingResult)
   std::vector<StageTiming> timings;  // partition stages then meshing stages
 };
