@@ -216,6 +216,12 @@ int main(int argc, char** argv) {
   evalCmd->add_option("--samples", evalOptions.samples, "area-uniform samples per surface")
       ->check(CLI::Range(100, 100000000))->capture_default_str();
   evalCmd->add_option("--seed", evalOptions.seed, "sampling seed")->capture_default_str();
+  evalCmd->add_option("--pair-tolerance", evalOptions.pairTolerance,
+                      "a vertex is paired when a vertex lies within this x the original's bbox diagonal of its reflection")
+      ->check(CLI::Range(0.0, 0.1))->capture_default_str();
+  evalCmd->add_option("--support-distance", evalOptions.supportDistance,
+                      "the supported region: vertices whose reflection lies within this x the diagonal of the original")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
   evalCmd->add_option("-o,--output", evalOut, "also write the JSON to this file");
   std::string heatmapPath;
   evalCmd->add_option("--heatmap", heatmapPath,
@@ -269,6 +275,8 @@ int main(int argc, char** argv) {
 
   // The coarse level of the detection search never exceeds the requested grid.
   for (DetectOptions* d : {&det.detect, &run.detect}) d->coarseGridSize = std::min(d->coarseGridSize, d->gridSize);
+  // The evaluation's supported region is the region the partition may pair (--support-distance).
+  for (RunOptions* r : {&rem, &run}) r->evaluation.supportDistance = r->remeshOptions.partition.supportDistance;
 
   try {
     if (detect->parsed()) {

@@ -1,5 +1,6 @@
 // Surface distances by area-uniform sampling and CGAL AABB-tree closest-point queries (queries run
-// in parallel on the const tree; the samples and their order are fixed by the seed).
+// in parallel on the const tree; the samples and their order are fixed by the seed). Mirror
+// partners of the result's vertices through a grid of cells sorted by key (O(n log n)).
 #include "symremesh/pipeline/evaluate.h"
 
 #include "symremesh/core/errors.h"
@@ -11,8 +12,10 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -80,6 +83,52 @@ double rms(const std::vector<double>& d) {
 
 double maxOf(const std::vector<double>& d) { return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end()); }
 
+// Points binned into cubic cells sorted by cell key: every point within `radius` of a query lies
+// in one of the 27 cells around the query's cell, each found by binary search.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Vec3>& points, double radius) : points_(points), radius_(radius) {
+    box_ = boundingBox(points_);
+    // Cells no smaller than the radius (so 27 of them cover its ball) and at most 2^40 per axis
+    // (so cell coordinates stay exact in 64 bits whatever the radius).
+    cell_ = std::max({radius, box_.diagonal() * 0x1p-40, std::numeric_limits<double>::min()});
+    cells_.reserve(points_.size());
+    for (std::size_t i = 0; i < points_.size(); ++i) cells_.push_back({key(points_[i]), static_cast<int>(i)});
+    std::sort(cells_.begin(), cells_.end());
+  }
+
+  // Whether a point lies within the radius of q.
+  bool anyWithin(const Vec3& q) const {
+    for (int i = 0; i < 3; ++i)
+      if (!(q[i] >= box_.min[i] - radius_ && q[i] <= box_.max[i] + radius_)) return false;
+    const Key c = key(q);
+    const double r2 = radius_ * radius_;
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          const Key k{c[0] + dx, c[1] + dy, c[2] + dz};
+          auto it = std::lower_bound(cells_.begin(), cells_.end(), std::make_pair(k, -1));
+          for (; it != cells_.end() && it->first == k; ++it)
+            if ((points_[it->second] - q).squaredNorm() <= r2) return true;
+        }
+    return false;
+  }
+
+ private:
+  using Key = std::array<std::int64_t, 3>;
+  Key key(const Vec3& p) const {
+    Key k;
+    for (int i = 0; i < 3; ++i) k[i] = static_cast<std::int64_t>(std::floor((p[i] - box_.min[i]) / cell_));
+    return k;
+  }
+
+  const std::vector<Vec3>& points_;
+  double radius_;
+  BoundingBox box_;
+  double cell_ = 1.0;
+  std::vector<std::pair<Key, int>> cells_;
+};
+
 struct EdgeKeyHash {
   std::size_t operator()(const std::pair<int, int>& e) const {
     return std::hash<long long>()((static_cast<long long>(e.first) << 32) ^ e.second);
@@ -90,6 +139,8 @@ struct EdgeKeyHash {
 
 void EvaluateOptions::validate() const {
   if (samples < 100 || samples > 100000000) throw UsageError("samples must be in [100, 1e8]");
+  if (!(pairTolerance >= 0.0 && pairTolerance <= 0.1)) throw UsageError("pair tolerance must be in [0, 0.1]");
+  if (!(supportDistance > 0.0 && supportDistance <= 1.0)) throw UsageError("support distance must be in (0, 1]");
 }
 
 MeshStats meshStats(const IndexedMesh& mesh, bool testSelfIntersections) {
@@ -218,6 +269,17 @@ EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
   const std::vector<Vec3> sb = sampleSurface(result, options.samples, options.seed + 1,
                                              selectedFaces.empty() ? nullptr : &sampleFace);
   const DistanceField fa(original), fb(result);
+  // The result's vertices that a face uses (a partner must be one of them too).
+  std::vector<Vec3> corners;
+  {
+    std::vector<char> used(result.numVertices(), 0);
+    for (const auto& t : result.triangles)
+      for (int v : t) used[v] = 1;
+    for (std::size_t v = 0; v < result.numVertices(); ++v)
+      if (used[v]) corners.push_back(result.positions[v]);
+  }
+  const double pairRadius = options.pairTolerance * r.diagonal;
+  const PointGrid cornerGrid(corners, pairRadius);
   const std::vector<double> dab = fb.distances(sa);
   const std::vector<double> dba = fa.distances(sb);
   r.rmsForward = rms(dab) / r.diagonal;
@@ -231,6 +293,31 @@ EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
     r.symmetryErrorOriginal.push_back(rms(fa.distances(ra)) / r.diagonal);
     const std::vector<double> db = fb.distances(rb);
     r.symmetryErrorResult.push_back(rms(db) / r.diagonal);
+    // Exact partners, and the supported region: reflections near the original's surface.
+    {
+      std::vector<Vec3> reflected(corners.size());
+      for (std::size_t i = 0; i < corners.size(); ++i) reflected[i] = plane.reflectPoint(corners[i]);
+      const std::vector<double> toOriginal = fa.distances(reflected);
+      std::vector<char> paired(corners.size(), 0);
+      parallelFor(corners.size(), [&](std::size_t i) {
+        paired[i] = std::abs(plane.signedDistance(corners[i])) <= pairRadius || cornerGrid.anyWithin(reflected[i]);
+      });
+      std::size_t pairedCount = 0, supported = 0, supportedPaired = 0;
+      for (std::size_t i = 0; i < corners.size(); ++i) {
+        const bool inRegion = toOriginal[i] <= options.supportDistance * r.diagonal;
+        pairedCount += paired[i];
+        supported += inRegion;
+        supportedPaired += inRegion && paired[i];
+      }
+      PairedVertices pv;
+      const double n = static_cast<double>(corners.size());
+      if (!corners.empty()) {
+        pv.pairedFraction = static_cast<double>(pairedCount) / n;
+        pv.supportedVertexFraction = static_cast<double>(supported) / n;
+      }
+      if (supported > 0) pv.supportedPairedFraction = static_cast<double>(supportedPaired) / static_cast<double>(supported);
+      r.pairedVertices.push_back(pv);
+    }
     if (selectedFaces.empty()) continue;
     const std::vector<char>& selected = selectedFaces[r.symmetryErrorSelected.size()];
     std::vector<double> onSelected;

@@ -41,6 +41,18 @@ nlohmann::json toJson(const EvaluateResult& r) {
                       {"diagonal", r.diagonal},
                       {"original", toJson(r.original)},
                       {"result", toJson(r.result)}};
+  // Exact mirror partners of the result's vertices, per plane.
+  nlohmann::json paired = nlohmann::json::array(), supportedPaired = nlohmann::json::array(),
+                 supported = nlohmann::json::array();
+  for (const PairedVertices& p : r.pairedVertices) {
+    paired.push_back(p.pairedFraction);
+    supportedPaired.push_back(p.supportedPairedFraction ? nlohmann::json(*p.supportedPairedFraction)
+                                                        : nlohmann::json(nullptr));
+    supported.push_back(p.supportedVertexFraction);
+  }
+  j["paired_fraction"] = paired;
+  j["supported_paired_fraction"] = supportedPaired;
+  j["supported_vertex_fraction"] = supported;
   if (!r.symmetryErrorSelected.empty()) {  // the faces of proxies that pair (run, remesh)
     nlohmann::json rmsOf = nlohmann::json::array(), maxOf = nlohmann::json::array(),
                    fraction = nlohmann::json::array();

@@ -148,7 +148,8 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   const std::size_t numPlanes = report["planes"].size();
   ASSERT_GE(numPlanes, 1u);
   for (const char* key :
-       {"symmetry_error_paired", "symmetry_error_paired_max", "paired_face_fraction"})
+       {"symmetry_error_paired", "symmetry_error_paired_max", "paired_face_fraction", "paired_fraction",
+        "supported_paired_fraction", "supported_vertex_fraction"})
     EXPECT_EQ(report["evaluate"][key].size(), numPlanes) << key;
   EXPECT_GT(report["evaluate"]["paired_face_fraction"][0].get<double>(), 0.5);
   EXPECT_LE(report["evaluate"]["paired_face_fraction"][0].get<double>(), 1.0);
@@ -170,6 +171,13 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   const auto j = nlohmann::json::parse(e.out);
   EXPECT_LT(j["rmsd"].get<double>(), 1e-12);
   EXPECT_EQ(j["symmetry_error"].size(), 1u);
+  // ... with the share of vertices that have an exact mirror partner (the mask is only nearly
+  // symmetric), overall and in the supported region.
+  ASSERT_EQ(j["paired_fraction"].size(), 1u);
+  EXPECT_GE(j["paired_fraction"][0].get<double>(), 0.0);
+  EXPECT_LE(j["paired_fraction"][0].get<double>(), 1.0);
+  EXPECT_GT(j["supported_vertex_fraction"][0].get<double>(), 0.5);
+  EXPECT_LE(j["supported_paired_fraction"][0].get<double>(), 1.0);
   // --chord-error reaches the meshing and the report: a finer threshold gives more points.
   auto secondaryPoints = [&](const std::string& chordError) {
     const std::string report = path("chords-" + chordError + ".json");

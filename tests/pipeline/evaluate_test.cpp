@@ -126,3 +126,105 @@ TEST(Evaluate, MidpointSubdivisionKeepsSurfaceAndTopology) {
   const EvaluateResult r = evaluate(m, s, {}, EvaluateOptions{});
   EXPECT_LT(r.hausdorff, 1e-12);
 }
+
+// Exact mirror partners: every vertex of an exact mirror-symmetric mesh has one, also after a
+// rigid motion and scaling (the tolerance is relative to the diagonal); the vertices off the
+// plane are not their own partners in another plane.
+TEST(Evaluate, ExactMirrorImageIsFullyPaired) {
+  const IndexedMesh m = test::symmetricBlob(3);
+  const Plane plane(Vec3::UnitX(), 0.0);
+  EvaluateOptions o;
+  o.samples = 2000;
+  o.selfIntersections = false;
+  const EvaluateResult r = evaluate(m, m, {plane, Plane(Vec3::UnitY(), 0.0)}, o);
+  ASSERT_EQ(r.pairedVertices.size(), 2u);
+  EXPECT_EQ(r.pairedVertices[0].pairedFraction, 1.0);
+  EXPECT_EQ(r.pairedVertices[0].supportedVertexFraction, 1.0);
+  ASSERT_TRUE(r.pairedVertices[0].supportedPairedFraction.has_value());
+  EXPECT_EQ(*r.pairedVertices[0].supportedPairedFraction, 1.0);
+  EXPECT_LT(r.pairedVertices[1].pairedFraction, 0.2);  // the blob is not symmetric about y = 0
+  const test::RigidMotion motion = test::randomRigidMotion(7, 100.0, 1e6);
+  const IndexedMesh moved = test::transformed(m, motion);
+  const EvaluateResult s = evaluate(moved, moved, {motion.apply(plane)}, o);
+  EXPECT_EQ(s.pairedVertices[0].pairedFraction, 1.0);
+}
+
+// One vertex moved off its mirror image: it and its partner lose their pairs, by any distance
+// above the tolerance and by none below it.
+TEST(Evaluate, MovedVertexLosesItsPartner) {
+  const IndexedMesh m = test::symmetricBlob(3);
+  const Plane plane(Vec3::UnitX(), 0.0);
+  const double diagonal = boundingBox(m.positions).diagonal();
+  int vertex = -1;
+  for (std::size_t v = 0; v < m.numVertices() && vertex < 0; ++v)
+    if (m.positions[v].x() > 0.3) vertex = static_cast<int>(v);
+  ASSERT_GE(vertex, 0);
+  EvaluateOptions o;
+  o.samples = 2000;
+  o.selfIntersections = false;
+  const double n = static_cast<double>(m.numVertices());
+  for (const double shift : {1e-3, 1e-8, 1e-10}) {
+    IndexedMesh b = m;
+    b.positions[vertex].y() += shift * diagonal;
+    const PairedVertices p = evaluate(m, b, {plane}, o).pairedVertices.at(0);
+    const double expected = shift > o.pairTolerance ? (n - 2.0) / n : 1.0;
+    EXPECT_DOUBLE_EQ(p.pairedFraction, expected) << shift;
+    EXPECT_EQ(p.supportedVertexFraction, 1.0) << shift;  // every reflection is near the original
+    EXPECT_DOUBLE_EQ(*p.supportedPairedFraction, expected) << shift;
+  }
+}
+
+// A partially symmetric mesh: one corner of the blob pushed outwards by 5 % of the diagonal. Its
+// vertices and their mirror images lose their partners; measured against itself, neither has its
+// reflection near the surface, so the supported region (the rest) stays fully paired. Measured
+// against the symmetric original, the mirror images of the pushed vertices are supported but
+// unpaired.
+TEST(Evaluate, PartialSymmetryIsPairedInTheSupportedRegion) {
+  const IndexedMesh m = test::symmetricBlob(3);
+  const Plane plane(Vec3::UnitX(), 0.0);
+  const double diagonal = boundingBox(m.positions).diagonal();
+  IndexedMesh partial = m;
+  long pushed = 0;
+  for (Vec3& p : partial.positions) {
+    if (p.x() > 0.2 && p.y() > 0.3) {
+      p += 0.05 * diagonal * p.normalized();
+      ++pushed;
+    }
+  }
+  ASSERT_GT(pushed, 10);
+  EvaluateOptions o;
+  o.samples = 2000;
+  o.selfIntersections = false;
+  const double n = static_cast<double>(m.numVertices());
+  const double unpaired = 2.0 * static_cast<double>(pushed) / n;
+  const PairedVertices self = evaluate(partial, partial, {plane}, o).pairedVertices.at(0);
+  EXPECT_DOUBLE_EQ(self.pairedFraction, 1.0 - unpaired);
+  EXPECT_NEAR(self.supportedVertexFraction, 1.0 - unpaired, 0.02);
+  EXPECT_LT(self.supportedVertexFraction, 1.0);
+  ASSERT_TRUE(self.supportedPairedFraction.has_value());
+  EXPECT_GT(*self.supportedPairedFraction, 0.99);
+  const PairedVertices against = evaluate(m, partial, {plane}, o).pairedVertices.at(0);
+  EXPECT_DOUBLE_EQ(against.pairedFraction, 1.0 - unpaired);
+  EXPECT_NEAR(against.supportedVertexFraction, 1.0 - 0.5 * unpaired, 0.02);
+  EXPECT_NEAR(*against.supportedPairedFraction, (1.0 - unpaired) / against.supportedVertexFraction, 1e-12);
+}
+
+// Only the vertices a face uses count; without a supported vertex the supported share is none.
+TEST(Evaluate, PairsCountUsedVerticesOnly) {
+  IndexedMesh m = test::symmetricBlob(2);
+  const Plane plane(Vec3::UnitX(), 0.0);
+  EvaluateOptions o;
+  o.samples = 1000;
+  o.selfIntersections = false;
+  IndexedMesh withLoose = m;
+  withLoose.positions.emplace_back(0.7, 0.1, 0.2);  // unreferenced, no partner
+  EXPECT_EQ(evaluate(m, withLoose, {plane}, o).pairedVertices.at(0).pairedFraction, 1.0);
+  IndexedMesh far = m;
+  for (Vec3& p : far.positions) p += Vec3(10.0, 0.0, 0.0);
+  const PairedVertices p = evaluate(m, far, {plane}, o).pairedVertices.at(0);
+  EXPECT_EQ(p.pairedFraction, 0.0);
+  EXPECT_EQ(p.supportedVertexFraction, 0.0);
+  EXPECT_FALSE(p.supportedPairedFraction.has_value());
+  o.supportDistance = 0.0;
+  EXPECT_THROW(evaluate(m, m, {plane}, o), UsageError);
+}

@@ -1,7 +1,8 @@
 // Evaluation of a simplified mesh against its original: two-sided RMS and Hausdorff surface
-// distance, the symmetry error for each plane (REFERENCE.md §4), and validity flags. Distances are
-// measured between area-uniform samples (fixed seed) and CGAL AABB trees, and divided by the
-// original's bounding-box diagonal.
+// distance, the symmetry error for each plane (REFERENCE.md §4), the share of the result's
+// vertices that have an exact mirror partner, and validity flags. Distances are measured between
+// area-uniform samples (fixed seed) and CGAL AABB trees, and divided by the original's
+// bounding-box diagonal.
 #pragma once
 
 #include "symremesh/core/plane.h"
@@ -17,6 +18,12 @@ struct EvaluateOptions {
   int samples = 100000;        // area-uniform samples per surface (>= 100)
   std::uint64_t seed = 1;      // sampling seed: the same seed gives the same figures
   bool selfIntersections = true;  // test the result for self-intersections (CGAL PMP)
+  // A result vertex v is paired when a result vertex lies within this distance of its reflection
+  // R(v) (fraction of the original's diagonal; a vertex that close to the plane is its own partner).
+  double pairTolerance = 1e-9;
+  // The supported region: the result vertices whose reflection lies within this distance of the
+  // original's surface (fraction of the diagonal; MirrorMapOptions::supportDistance's default).
+  double supportDistance = 0.01;
   void validate() const;       // throws UsageError
 };
 
@@ -45,6 +52,13 @@ struct SelectedSymmetryError {
   double faceFraction = 0.0;  // the share of the result's faces selected
 };
 
+// Exact mirror partners among the result's vertices (those used by a face) for one plane.
+struct PairedVertices {
+  double pairedFraction = 0.0;           // vertices with a partner within pairTolerance (0 if none)
+  double supportedVertexFraction = 0.0;  // vertices in the supported region (supportDistance)
+  std::optional<double> supportedPairedFraction;  // paired share of those (none where none is)
+};
+
 struct EvaluateResult {
   double rmsd = 0.0;            // two-sided RMS distance / diagonal
   double hausdorff = 0.0;       // two-sided max sample distance / diagonal
@@ -54,6 +68,7 @@ struct EvaluateResult {
   std::vector<double> symmetryErrorOriginal;  // per plane, of the original (for reference)
   // Per plane, with selectedFaces: on the selected faces (none where no face with area is).
   std::vector<std::optional<SelectedSymmetryError>> symmetryErrorSelected;
+  std::vector<PairedVertices> pairedVertices;  // per plane, of the result
   double diagonal = 0.0;        // the original's bounding-box diagonal
   MeshStats original;
   MeshStats result;
