@@ -4,7 +4,7 @@
     benchmarks/peers/peers.py [--out FILE.md] [--json FILE.json] [--meshes a,b,...] [--soups N]
         [--budgets 200,500,2000] [--methods ours,ours-plain,...] [--bin build/pipeline/symremesh]
         [--peer-bin build/benchmarks/peers/peer_simplify] [--work out/peers] [--jobs 1]
-        [--samples 100000] [--timeout 3600]
+        [--samples 100000] [--timeout 3600] [--render-only]
 
 For each mesh: `peer_simplify repair` writes the repaired 2-manifold input once (every method,
 ours included, is given that file and every output is measured against it), one `symremesh
@@ -51,6 +51,11 @@ BUDGET_SLACK = 1.03
 # Blender's symmetry option mirrors about an axis plane through the object's origin: used where the
 # top plane is one within these tolerances (radians; fraction of the diagonal).
 AXIS_ANGLE, AXIS_OFFSET = 1e-3, 1e-4
+
+
+def relative(text):
+    """Paths inside the source tree and its ../shared written relative to the tree."""
+    return text.replace(ROOT + os.sep, "").replace(os.path.dirname(ROOT) + os.sep + "shared" + os.sep, "../shared/")
 
 
 def log(msg):
@@ -165,7 +170,7 @@ def simplify(args, method, mesh, budget, work, axis):
         out = stem + ".obj"
         cmd = [args.blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
                os.path.join(HERE, "blender_decimate.py"), "--", src, out, str(budget)] + ([axis] if axis else [])
-    row["command"] = " ".join(shlex.quote(c) for c in cmd)
+    row["command"] = relative(" ".join(shlex.quote(c) for c in cmd))
     if os.path.exists(out):
         os.remove(out)
     code, stdout, stderr, wall = run(cmd, args.timeout)
@@ -241,7 +246,7 @@ def run_mesh(args, name, path, why):
     """All budgets and methods on one mesh; returns its JSON record."""
     work = os.path.join(args.work, name)
     os.makedirs(work, exist_ok=True)
-    record = {"name": name, "source": path, "budgets": []}
+    record = {"name": name, "source": relative(path), "budgets": []}
     # Phase 1: the repaired input, its planes.
     repaired = os.path.join(work, "input.obj")
     code, out, err, _ = run([args.peer_bin, "repair", path, repaired], args.timeout)
@@ -341,13 +346,18 @@ def targets(record, entry):
     t = {"best": best["method"] if best else None, "best_rmsd": best["rmsd"] if best else None}
     if not best:
         return t
+    limit = BUDGET_SLACK * entry["budget"]  # ours above it is not met whatever its RMSD
     plain = by.get("ours-plain")
     if plain and plain.get("rmsd") is not None:
         t["plain_ratio"] = plain["rmsd"] / best["rmsd"]
-        t["plain_met"] = t["plain_ratio"] <= 1.0
+        t["plain_met"] = t["plain_ratio"] <= 1.0 and plain["faces"] <= limit
+        if plain["faces"] > limit:
+            t["plain_faces_over"] = plain["faces"]
     ours = by.get("ours")
     if ours and ours.get("rmsd") is not None:
         t["ours_ratio"] = ours["rmsd"] / best["rmsd"]
+        if ours["faces"] > limit:
+            t["ours_faces_over"] = ours["faces"]
         bound = 1.05 * best["rmsd"]
         s_in = record.get("input_symmetry_error")
         if (ours.get("symmetry_error") is not None and best.get("symmetry_error") and s_in is not None
@@ -357,7 +367,7 @@ def targets(record, entry):
         t["ours_symmetry_ratio"] = (ours["symmetry_error"] / best["symmetry_error"]
                                     if ours.get("symmetry_error") is not None and best.get("symmetry_error") else None)
         t["ours_bound"] = bound
-        t["ours_met"] = ours["rmsd"] <= bound
+        t["ours_met"] = ours["rmsd"] <= bound and ours["faces"] <= limit
     return t
 
 
@@ -413,7 +423,8 @@ def markdown(doc):
     lines.append("")
     lines.append("**Targets** (best peer: the lowest RMSD of the peers with at most %d %% more faces than the budget; "
                  "--no-symmetry ≤ 1.0× its RMSD; the default ≤ 1.05×, or where the default's symmetry error is "
-                 "≤ 0.5× the best peer's, ≤ 1.05 × √(best² + (s_in/2)²) with s_in the input's symmetry error):"
+                 "≤ 0.5× the best peer's, ≤ 1.05 × √(best² + (s_in/2)²) with s_in the input's symmetry error; "
+                 "ours with more faces than that slack allows does not meet a target, its face count in brackets):"
                  % round(100 * (BUDGET_SLACK - 1)))
     lines.append("")
     lines.append("| mesh | budget | best peer | its RMSD | --no-symmetry / best | met | default / best | sym. / best's | bound / best | met |")
@@ -434,7 +445,8 @@ def markdown(doc):
                     return "—"
                 met[tally][1] += 1
                 met[tally][0] += 1 if t[key] else 0
-                return "yes" if t[key] else "**no**"
+                over = t.get(tally + "_faces_over")
+                return "yes" if t[key] else "**no**" + (" (%d faces)" % over if over else "")
             lines.append("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 record["name"], entry["budget"], LABELS[t["best"]], sci(t["best_rmsd"]), ratio("plain_ratio"),
                 yes("plain_met", "plain"), ratio("ours_ratio"), ratio("ours_symmetry_ratio"),
@@ -445,6 +457,14 @@ def markdown(doc):
                  "where the peers return the input itself, are left out)."
                  % (met["plain"][0], met["plain"][1], met["ours"][0], met["ours"][1]))
     return "\n".join(lines) + "\n"
+
+
+def write(path, text):
+    """Writes a file atomically (a temporary file renamed into place)."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
 
 
 def machine():
@@ -484,6 +504,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=1, help="meshes at a time")
     ap.add_argument("--samples", type=int, default=100000, help="evaluation samples per surface")
     ap.add_argument("--timeout", type=int, default=3600, help="seconds per process")
+    ap.add_argument("--render-only", action="store_true",
+                    help="write --out from an existing --json (no runs): the tables of a past run")
     args = ap.parse_args()
     args.budgets = sorted(int(b) for b in args.budgets.split(","))
     args.methods = [m.strip() for m in args.methods.split(",") if m.strip()]
@@ -492,6 +514,15 @@ def main():
             ap.error("unknown method %s (of %s)" % (m, ", ".join(METHODS)))
     args.bin, args.peer_bin, args.work = (os.path.abspath(p) for p in (args.bin, args.peer_bin, args.work))
     json_path = args.json or os.path.splitext(args.out)[0] + ".json"
+    if args.render_only:
+        with open(json_path) as f:
+            doc = json.load(f)
+        for record in doc["meshes"]:
+            for entry in record.get("budgets", []):
+                entry["targets"] = targets(record, entry)
+        write(args.out, markdown(doc))
+        log("wrote %s from %s" % (args.out, json_path))
+        return
 
     # The meshes.
     meshes = []
@@ -530,11 +561,8 @@ def main():
            "command": " ".join(shlex.quote(a) for a in ["benchmarks/peers/peers.py"] + sys.argv[1:]),
            "load": load, "minutes": (datetime.datetime.now(datetime.timezone.utc) - started).total_seconds() / 60,
            "skipped": {m: r for m, r in why.items() if r}, "meshes": records}
-    for path, text in ((args.out, markdown(doc)), (json_path, json.dumps(doc, indent=1) + "\n")):
-        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-        with open(path + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(path + ".tmp", path)
+    write(json_path, json.dumps(doc, indent=1) + "\n")
+    write(args.out, markdown(doc))
     log("wrote %s and %s (%.1f min)" % (args.out, json_path, doc["minutes"]))
 
 
