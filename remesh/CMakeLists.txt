@@ -16,6 +16,7 @@ set(SYMREMESH_MESHING_SOURCES
   src/chords.cpp
   src/face_intersections.cpp
   src/box_tree.cpp
+  src/lindstrom_turk.cpp
   src/edge_collapse.cpp
   src/vertex_fit.cpp
   src/meshing.cpp

@@ -6,7 +6,7 @@
 //
 //   table1 [--meshes DIR] [--out FILE.md] [--runs 3] [--max-planes 1]
 //          [--rows table1|beyond|all|bunny,...] [--threads 0] [--samples 100000]
-//          [--symmetrize 0] [--support-distance 0.01]
+//          [--symmetry -1] [--support-distance 0.01]
 //          [--blend 0] [--blend-cutoff 0.1] [--seeds 1]
 //
 // Facts a reader needs:
@@ -180,8 +180,7 @@ struct BenchOptions {
   int samples = 100000;
   std::string rows;  // comma-separated keys or table1 / beyond / all; empty = table1
   int proxies = 0;   // > 0: every selected row at this proxy count (CGAL at it and twice it)
-  double symmetrize = 0.0;  // ours: the vertex fit's symmetry weight (VertexFitOptions)
-  MirrorBlendOptions blend;  // ours: the input's blend towards its mirror image (mirror_blend.h)
+  double symmetry = -1.0;  // ours: --symmetry's amount, -1 = auto (remesh.h)
   // Ours: how far a mirror image may lie; given, it replaces detection's per-face support.
   std::optional<double> supportDistance;
   int seeds = 1;  // ours: accuracy over seeds 0 ... seeds - 1 (geometric means in the targets)
@@ -265,8 +264,10 @@ RowResult measureRow(const RowSpec& spec, const BenchOptions& o) {
   remesh.partition.proxies = spec.proxies;
   remesh.partition.iterations = o.iterations;
   remesh.partition.convergence = 0.0;
-  remesh.meshing.fit.symmetryWeight = o.symmetrize;
-  remesh.blend = o.blend;
+  if (o.symmetry >= 0.0) {
+    remesh.symmetry.mode = SymmetryOptions::Mode::kAmount;
+    remesh.symmetry.amount = o.symmetry;
+  }
   if (o.supportDistance) {
     remesh.partition.supportDistance = *o.supportDistance;
     remesh.partition.supportFromPlanes = false;
@@ -457,11 +458,7 @@ std::string markdown(const std::vector<RowResult>& rows, const BenchOptions& o,
   s << "- command: `" << command << "`\n";
   s << "- " << o.iterations << " Lloyd iterations on both sides, " << o.maxPlanes
     << " detected plane(s) max, median of " << o.runs << " run(s); times in seconds";
-  if (o.symmetrize > 0.0) s << "; ours with the fit's symmetry term at weight " << o.symmetrize;
-  if (o.blend.amount > 0.0)
-    s << "; ours with the input blended " << o.blend.amount
-      << " of the way to its midway symmetric surface (cutoff " << o.blend.cutoff
-      << " of the diagonal)";
+  if (o.symmetry >= 0.0) s << "; ours with --symmetry " << o.symmetry;
   if (o.supportDistance)
     s << "; ours with the mirror support distance " << *o.supportDistance << " of the diagonal";
   s << "\n\n";
@@ -607,18 +604,10 @@ int main(int argc, char** argv) {
                  "ours: a face may pair with its mirror image within this x the diagonal "
                  "(given: instead of detection's per-face support)")
       ->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--symmetrize", o.symmetrize, "ours: weight of the vertex fit's symmetry term (0 = off)")
-      ->capture_default_str()->check(CLI::Range(0.0, 100.0));
-  app.add_option("--blend", o.blend.amount,
-                 "ours: move the input this fraction of the way to its midway symmetric surface "
-                 "first (0 = off)")
+  app.add_option("--symmetry", o.symmetry,
+                 "ours: how far towards the mirror-symmetric surface, in [0, 1] (-1 = auto)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option(
-         "--blend-cutoff", o.blend.cutoff,
-         "ours: the blend leaves vertices whose reflection lies farther than this x the diagonal")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1.0));
+      ->check(CLI::Range(-1.0, 1.0));
   app.add_option("--proxies", o.proxies,
                  "override the rows' proxy counts (ours K, CGAL K and 2K; 0 = Table 1's)")
       ->check(CLI::Range(0, 1000000));

@@ -79,17 +79,30 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
          "other before the partition (0 = never)")
       ->check(CLI::Range(0.0, 0.0999))
       ->capture_default_str();
-  cmd->add_option(
-         "--blend", o.remeshOptions.blend.amount,
-         "move the input this fraction of the way towards its midway symmetric surface in the "
-         "first plane before remeshing (0 = off; 1 = halfway to its mirror image)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--blend-cutoff", o.remeshOptions.blend.cutoff,
-                  "the blend leaves a vertex whose reflection lies farther than this x the bbox "
-                  "diagonal from the surface (moves fade out from half of it)")
-      ->check(CLI::Range(1e-6, 1.0))
-      ->capture_default_str();
+  SymmetryOptions& sym = o.remeshOptions.symmetry;
+  cmd->add_option_function<std::string>(
+         "--symmetry",
+         [&sym](const std::string& value) {
+           if (value == "auto") {
+             sym.mode = SymmetryOptions::Mode::kAuto;
+           } else if (value == "off") {
+             sym.mode = SymmetryOptions::Mode::kOff;
+           } else {
+             std::size_t used = 0;
+             double amount = -1.0;
+             try {
+               amount = std::stod(value, &used);
+             } catch (const std::exception&) {
+               used = 0;
+             }
+             if (used != value.size() || !(amount >= 0.0 && amount <= 1.0))
+               throw CLI::ValidationError("--symmetry", "must be auto, off or a number in [0, 1], not '" + value + "'");
+             sym.mode = SymmetryOptions::Mode::kAmount;
+             sym.amount = amount;
+           }
+         },
+         "auto (default): symmetric where the first plane supports most of the surface; off: plain; "
+         "S in [0, 1]: how far the output moves towards the mirror-symmetric surface (1: exact mirror pairs)");
   MeshingOptions& m = o.remeshOptions.meshing;
   cmd->add_option("--chord-error", m.chordError,
                   "without a budget, secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
@@ -97,9 +110,6 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--fit-iterations", m.fit.iterations,
                   "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
       ->check(CLI::Range(0, 100))->capture_default_str();
-  cmd->add_option("--symmetrize", m.fit.symmetryWeight,
-                  "weight of the fit's pull of the output towards its own mirror image in the first plane (0 = off)")
-      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
   cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
 }
 

@@ -42,8 +42,11 @@ nlohmann::json itemSummary(const nlohmann::json& report) {
     s["closed"] = e["result"]["closed"];
     s["self_intersecting"] = e["result"]["self_intersecting"];
     s["input_self_intersecting"] = e["original"]["self_intersecting"];
+    // Valid: a 2-manifold, oriented, with no self-intersection the input does not have.
+    const auto flag = [](const nlohmann::json& v) { return v.is_boolean() && v.get<bool>(); };
+    s["valid"] = flag(e["result"]["manifold"]) && flag(e["result"]["oriented"]) &&
+                 (!flag(e["result"]["self_intersecting"]) || flag(e["original"]["self_intersecting"]));
   }
-  if (report.contains("meshing")) s["valid"] = report["meshing"]["valid"];
   return s;
 }
 

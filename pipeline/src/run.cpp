@@ -66,11 +66,10 @@ nlohmann::json planesDocument(const std::vector<SymmetryPlane>& planes, const Ru
   return doc;
 }
 
-// The proxy count for a budget of `faces`: few enough that the patch structure needs well under
-// the budget, so the collapses, not the structure, decide where the faces go.
+// The proxy count for a budget of `faces` (the proxy map's patches; the collapses to a budget do
+// not keep the patch borders).
 int proxiesForFaces(int faces, int inputFaces) {
-  const int fpp = std::getenv("FPP") ? std::atoi(std::getenv("FPP")) : kFacesPerProxy;  // EXPERIMENT
-  return std::clamp(faces / fpp, 1, std::max(1, inputFaces));
+  return std::clamp(faces / kFacesPerProxy, 1, std::max(1, inputFaces));
 }
 
 std::vector<Plane> plainPlanes(const std::vector<SymmetryPlane>& planes) {
@@ -269,18 +268,20 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                         {"energy", remeshed.partition.energyPerIteration},
                         {"alpha", o.remeshOptions.partition.alpha},
                         {"support_distance", o.remeshOptions.partition.supportDistance},
-                        // The blend computes its support on the blended surface.
+                        // The move towards the midway surface computes its support on the moved surface.
                         {"support_from_planes", o.remeshOptions.partition.supportFromPlanes &&
-                                                    !(remeshed.blend.amount > 0.0)},
-                        {"blend",
-                         {{"amount", remeshed.blend.amount},
-                          {"cutoff", o.remeshOptions.blend.cutoff},
+                                                    !(remeshed.symmetry.amount > 0.0)},
+                        {"symmetry",
+                         {{"amount", remeshed.symmetry.amount},
+                          {"planes_used", remeshed.symmetry.planesUsed},
+                          {"reason", remeshed.symmetry.reason},
                           {"moved_vertices", remeshed.blend.movedVertices},
                           {"limited_vertices", remeshed.blend.limitedVertices},
                           {"rms_move", remeshed.blend.rmsMove},
                           {"max_move", remeshed.blend.maxMove}}},
                         {"mirror",
-                         {{"tolerance", o.remeshOptions.partition.mirror.tolerance},
+                         {{"tolerance", remeshed.partition.mirror.tolerance},
+                          {"coverage", remeshed.partition.mirror.coverage},
                           {"plane", remeshed.partition.mirror.plane},
                           {"components", remeshed.partition.mirror.components},
                           {"area", remeshed.partition.mirror.area},
@@ -311,10 +312,7 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
                            {"mirror_groups", m.fit.mirrorGroups},
                            {"halved_moves", m.fit.halvedMoves},
                            {"objective_before", m.fit.objectiveBefore},
-                           {"objective_after", m.fit.objectiveAfter},
-                           {"symmetry_weight", o.remeshOptions.meshing.fit.symmetryWeight},
-                           {"symmetry_before", m.fit.symmetryBefore},
-                           {"symmetry_after", m.fit.symmetryAfter}}},
+                           {"objective_after", m.fit.objectiveAfter}}},
                          {"notes", m.notes}};
   }
 

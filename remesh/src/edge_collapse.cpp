@@ -7,6 +7,7 @@
 #include "symremesh/core/errors.h"
 #include "symremesh/remesh/box_tree.h"
 #include "symremesh/remesh/face_intersections.h"
+#include "symremesh/remesh/lindstrom_turk.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -25,8 +26,6 @@ void CollapseOptions::validate() const {
   if (!(maxNormalTurn > 0.0 && maxNormalTurn <= 180.0))
     throw UsageError("collapse: maxNormalTurn must be in (0, 180] degrees");
   if (!(minQuality >= 0.0 && minQuality < 1.0)) throw UsageError("collapse: minQuality must be in [0, 1)");
-  if (!(borderWeight >= 0.0)) throw UsageError("collapse: borderWeight must be >= 0");
-  if (!(lineWeight >= 0.0)) throw UsageError("collapse: lineWeight must be >= 0");
 }
 
 namespace {
@@ -34,39 +33,8 @@ namespace {
 constexpr int kMaxPlanes = 3;                 // mirror planes used together (a group of 8)
 constexpr int kGroup = 1 << kMaxPlanes;
 constexpr int kMaxPasses = 8;                 // heap rebuilds per phase without the budget met
-constexpr double kEigenCutoff = 1e-3;         // pseudo-inverse: eigenvalues below this x the largest
-constexpr double kLengthTieBreak = 1e-3;      // x mean face area x edge length²: flat areas go short edges first
 constexpr double kOnPlaneTolerance = 1e-12;   // x diagonal: a fixed vertex lies on a plane
 const double kQualityScale = 4.0 * std::sqrt(3.0);
-
-// x^T A x + 2 b^T x + c with A symmetric: the squared distances to a set of weighted planes.
-struct Quadric {
-  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0, c = 0;
-
-  // w (n·x − d)².
-  static Quadric plane(const Vec3& n, double d, double w) {
-    Quadric q;
-    q.a00 = w * n.x() * n.x(), q.a01 = w * n.x() * n.y(), q.a02 = w * n.x() * n.z();
-    q.a11 = w * n.y() * n.y(), q.a12 = w * n.y() * n.z(), q.a22 = w * n.z() * n.z();
-    q.b0 = -w * d * n.x(), q.b1 = -w * d * n.y(), q.b2 = -w * d * n.z();
-    q.c = w * d * d;
-    return q;
-  }
-  Quadric& operator+=(const Quadric& o) {
-    a00 += o.a00, a01 += o.a01, a02 += o.a02, a11 += o.a11, a12 += o.a12, a22 += o.a22;
-    b0 += o.b0, b1 += o.b1, b2 += o.b2, c += o.c;
-    return *this;
-  }
-  Mat3 A() const {
-    Mat3 m;
-    m << a00, a01, a02, a01, a11, a12, a02, a12, a22;
-    return m;
-  }
-  Vec3 b() const { return {b0, b1, b2}; }
-  double operator()(const Vec3& x) const {
-    return std::max(0.0, x.dot(A() * x) + 2.0 * b().dot(x) + c);
-  }
-};
 
 struct FaceShape {
   Vec3 normal = Vec3::Zero();  // unit, zero when degenerate
@@ -126,7 +94,6 @@ class Collapser {
  private:
   // Set-up.
   void buildAdjacency();
-  void buildQuadrics();
   void buildComponents();
   void buildMirrors(const CollapseConstraints& constraints);
   // Local queries on the current mesh.
@@ -138,6 +105,7 @@ class Collapser {
   // Operations.
   Orbit orbit(int a, int b) const;
   Plan plan(int a, int b) const;
+  void starOf(int a, int b, const std::vector<int>& on, EdgeStar& star) const;
   bool canCollapse(int u, int w);
   void collapse(int u, int w);
   bool apply(int a, int b, const Plan& plan);
@@ -156,7 +124,6 @@ class Collapser {
   std::vector<std::vector<int>> vfaces_;
   std::vector<char> vertexAlive_;
   std::vector<int> origin_;  // per vertex: itself; kept for the output
-  std::vector<Quadric> quadric_;
   std::vector<std::uint32_t> version_;
   std::vector<int> component_;
   std::vector<int> componentVertices_;
@@ -169,7 +136,6 @@ class Collapser {
   bool keepStructure_ = true;
   int faces_ = 0;
   double diagonal_ = 1.0;
-  double meanArea_ = 0.0;
   double cosMaxTurn_ = 0.5;
   BoxTree tree_;
   std::priority_queue<HeapEntry> heap_;
@@ -187,7 +153,7 @@ class Collapser {
     int v;
     std::vector<int> faces;
     Vec3 pos;
-    char alive, fixed;
+    char alive, fixed, border;
     std::array<int, kMaxPlanes> mirror;
   };
   std::vector<SavedFace> savedFaces_;
@@ -196,7 +162,10 @@ class Collapser {
   std::vector<std::pair<int, int>> savedComponentVertices_;
   std::vector<int> alias_;  // per vertex killed by the open operation: the vertex it went into
   std::vector<int> scratchA_, scratchB_, scratchC_;
-  mutable std::vector<int> rankScratch_;
+  mutable std::vector<int> rankScratch_, starScratch_;
+  mutable EdgeStar star_;
+  mutable std::vector<char> rank_, rankValid_;  // per vertex, valid until its faces change
+  std::vector<char> border_;                     // per vertex: on a mesh border
 };
 
 Collapser::Collapser(const IndexedMesh& mesh, const CollapseConstraints& constraints,
@@ -225,6 +194,8 @@ Collapser::Collapser(const IndexedMesh& mesh, const CollapseConstraints& constra
   faceStamp_.assign(m, 0);
   vertexStamp_.assign(n, 0);
   alias_.assign(n, -1);
+  rank_.assign(n, 0);
+  rankValid_.assign(n, 0);
   label_ = constraints.faceLabel.empty() ? std::vector<int>(m, 0) : constraints.faceLabel;
   int labels = 0;
   for (int l : label_) labels = std::max(labels, l + 1);
@@ -235,11 +206,11 @@ Collapser::Collapser(const IndexedMesh& mesh, const CollapseConstraints& constra
   }
   fixed_ = constraints.fixedVertex.empty() ? std::vector<char>(n, 0) : constraints.fixedVertex;
   diagonal_ = std::max(boundingBox(pos_).diagonal(), 1e-300);
+  keepStructure_ = options_.keepStructure;
   cosMaxTurn_ = std::cos(options_.maxNormalTurn * M_PI / 180.0);
 
   buildAdjacency();
   buildComponents();
-  buildQuadrics();
   buildMirrors(constraints);
 
   // The face boxes, fattened by a tenth of the mean edge length.
@@ -283,53 +254,13 @@ void Collapser::buildComponents() {
   }
   componentVertices_.assign(count, 0);
   componentClosed_.assign(count, 1);
+  border_.assign(n, 0);
   for (int v = 0; v < n; ++v)
     if (component_[v] >= 0) {
       ++componentVertices_[component_[v]];
-      if (isBorderVertex(v)) componentClosed_[component_[v]] = 0;
+      border_[v] = isBorderVertex(v);
+      if (border_[v]) componentClosed_[component_[v]] = 0;
     }
-}
-
-void Collapser::buildQuadrics() {
-  quadric_.assign(pos_.size(), Quadric{});
-  double area = 0.0;
-  for (int f = 0; f < static_cast<int>(tri_.size()); ++f) {
-    const auto& t = tri_[f];
-    const Vec3 n = (pos_[t[1]] - pos_[t[0]]).cross(pos_[t[2]] - pos_[t[0]]);
-    const double twiceArea = n.norm();
-    if (!(twiceArea > 0.0)) continue;
-    const Vec3 unit = n / twiceArea;
-    const Quadric q = Quadric::plane(unit, unit.dot(pos_[t[0]]), 0.5 * twiceArea);
-    for (int v : t) quadric_[v] += q;
-    area += 0.5 * twiceArea;
-    // Border and patch-border edges: the plane through the edge across the surface.
-    for (int k = 0; k < 3; ++k) {
-      const int u = t[k], w = t[(k + 1) % 3];
-      int across[2];
-      const int count = edgeFaces(u, w, across);
-      double weight = 0.0;
-      Vec3 normal = unit;
-      if (count == 1) {
-        weight = options_.borderWeight;
-      } else if (count == 2) {
-        const int g = across[0] == f ? across[1] : across[0];
-        if (label_[g] == label_[f] || g < f) continue;  // each line edge once
-        weight = options_.lineWeight;
-        const auto& s = tri_[g];
-        const Vec3 ng = (pos_[s[1]] - pos_[s[0]]).cross(pos_[s[2]] - pos_[s[0]]);
-        if (ng.norm() > 0.0) normal = (unit + ng.normalized()).normalized();
-      }
-      if (!(weight > 0.0)) continue;
-      const Vec3 e = pos_[w] - pos_[u];
-      const Vec3 across_ = e.cross(normal);
-      if (!(across_.norm() > 0.0)) continue;
-      const Vec3 m = across_.normalized();
-      const Quadric q = Quadric::plane(m, m.dot(pos_[u]), weight * e.squaredNorm());
-      quadric_[u] += q;
-      quadric_[w] += q;
-    }
-  }
-  meanArea_ = tri_.empty() ? 0.0 : area / tri_.size();
 }
 
 void Collapser::buildMirrors(const CollapseConstraints& constraints) {
@@ -378,6 +309,9 @@ int Collapser::edgeFaces(int u, int w, int* faces) const {
 }
 
 bool Collapser::isLineEdge(int u, int w) const {
+  // Border vertices stay border vertices and inner ones inner (the link condition): without the
+  // structure only an edge between two border vertices can be a line.
+  if (!keepStructure_ && !(border_[u] && border_[w])) return false;
   int faces[2];
   const int count = edgeFaces(u, w, faces);
   if (count == 1) return true;
@@ -395,10 +329,13 @@ bool Collapser::isBorderVertex(int v) const {
 // 0: inside a patch; 1: on one line (a patch border or a mesh border); 2: a corner.
 int Collapser::rank(int v) const {
   if (keepStructure_ && fixed_[v]) return 2;
+  if (rankValid_[v]) return rank_[v];
   neighbors(v, rankScratch_);
   int lines = 0;
   for (int x : rankScratch_) lines += isLineEdge(v, x) ? 1 : 0;
-  return lines == 0 ? 0 : lines == 2 ? 1 : 2;
+  rank_[v] = static_cast<char>(lines == 0 ? 0 : lines == 2 ? 1 : 2);
+  rankValid_[v] = 1;
+  return rank_[v];
 }
 
 void Collapser::neighbors(int v, std::vector<int>& out) const {
@@ -470,39 +407,41 @@ Plan Collapser::plan(int a, int b) const {
     for (int i : on) x -= planes_[i].signedDistance(x) * planes_[i].normal();
     return x;
   };
-  Quadric q = quadric_[a];
-  q += quadric_[b];
+  starOf(a, b, on, star_);
+  const Vec3 mid = project(0.5 * (pos_[a] + pos_[b]));
   if (ra == 2 || rb == 2) {
     p.x = ra == 2 ? pos_[a] : pos_[b];
     for (int i : on)
       if (std::abs(planes_[i].signedDistance(p.x)) > kOnPlaneTolerance * diagonal_) return p;
   } else {
-    // Least q over the subspace, by the pseudo-inverse around the projected midpoint: with P the
-    // projector onto the subspace's directions, the least of q(ref + P y).
-    const Vec3 ref = project(0.5 * (pos_[a] + pos_[b]));
-    Mat3 P = Mat3::Identity();
-    for (int i : on) P -= planes_[i].normal() * planes_[i].normal().transpose();
-    const Mat3 reduced = P * q.A() * P;
-    const Vec3 gradient = P * (q.A() * ref + q.b());
-    Eigen::SelfAdjointEigenSolver<Mat3> eig;
-    eig.computeDirect(reduced);
-    const Vec3 values = eig.eigenvalues();
-    const double largest = values.cwiseAbs().maxCoeff();
-    Vec3 y = Vec3::Zero();
-    if (largest > 0.0)
-      for (int k = 0; k < 3; ++k)
-        if (values[k] > kEigenCutoff * largest) {
-          const Vec3 e = eig.eigenvectors().col(k);
-          y -= e * (e.dot(gradient) / values[k]);
-        }
-    p.x = project(ref + P * y);
-    // Far from the edge means the quadric is nearly flat there: keep to the edge's neighbourhood.
-    const double length = (pos_[a] - pos_[b]).norm();
-    if ((p.x - ref).norm() > 2.0 * length) p.x = ref;
+    const LindstromTurkPlacement lt = lindstromTurkPlacement(star_);
+    p.x = lt.ok ? project(lt.position) : mid;
+    // Far from the edge means the star is nearly flat: stay near it.
+    if ((p.x - mid).norm() > 2.0 * std::sqrt(star_.squaredLength)) p.x = mid;
   }
-  p.cost = q(p.x) + kLengthTieBreak * meanArea_ * (pos_[a] - pos_[b]).squaredNorm();
+  p.cost = lindstromTurkCost(star_, p.x);
   p.ok = true;
   return p;
+}
+
+// The faces around edge (a, b) that survive its collapse, the lines from its ends, its link.
+void Collapser::starOf(int a, int b, const std::vector<int>& on, EdgeStar& star) const {
+  star.clear();
+  auto holds = [&](const std::array<int, 3>& t, int v) { return t[0] == v || t[1] == v || t[2] == v; };
+  for (int f : vfaces_[a])
+    if (!holds(tri_[f], b)) star.triangles.push_back({pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]});
+  for (int f : vfaces_[b])
+    if (!holds(tri_[f], a)) star.triangles.push_back({pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]});
+  for (int end : {a, b}) {
+    neighbors(end, starScratch_);
+    for (int x : starScratch_) {
+      if (x == a || x == b) continue;
+      if (isLineEdge(end, x)) star.lines.push_back({pos_[end], pos_[x]});
+      star.link.push_back(pos_[x]);
+    }
+  }
+  for (int i : on) star.planes.push_back(planes_[i]);
+  star.squaredLength = (pos_[a] - pos_[b]).squaredNorm();
 }
 
 void Collapser::saveFace(int f) {
@@ -512,9 +451,10 @@ void Collapser::saveFace(int f) {
 }
 
 void Collapser::saveVertex(int v) {
+  rankValid_[v] = 0;  // its faces are about to change (and back, on a rollback)
   if (vertexStamp_[v] == stamp_) return;
   vertexStamp_[v] = stamp_;
-  SavedVertex s{v, vfaces_[v], pos_[v], vertexAlive_[v], fixed_[v], {}};
+  SavedVertex s{v, vfaces_[v], pos_[v], vertexAlive_[v], fixed_[v], border_[v], {}};
   s.mirror.fill(-1);
   for (std::size_t i = 0; i < mirror_.size(); ++i) s.mirror[i] = mirror_[i][v];
   savedVertices_.push_back(std::move(s));
@@ -531,8 +471,10 @@ void Collapser::rollback() {
     pos_[it->v] = it->pos;
     vertexAlive_[it->v] = it->alive;
     fixed_[it->v] = it->fixed;
+    border_[it->v] = it->border;
     for (std::size_t i = 0; i < mirror_.size(); ++i) mirror_[i][it->v] = it->mirror[i];
     alias_[it->v] = -1;
+    rankValid_[it->v] = 0;
   }
   for (auto it = savedComponentVertices_.rbegin(); it != savedComponentVertices_.rend(); ++it)
     componentVertices_[it->first] = it->second;
@@ -557,7 +499,7 @@ bool Collapser::canCollapse(int u, int w) {
   for (int k = 0; k < count; ++k)
     if (!std::binary_search(scratchC_.begin(), scratchC_.end(), opposite[k])) return false;
   // Two border vertices joined across the surface would pinch it.
-  if (count == 2 && isBorderVertex(u) && isBorderVertex(w)) return false;
+  if (count == 2 && border_[u] && border_[w]) return false;
   // No component shrinks below a tetrahedron (closed) or a triangle (open).
   const int c = component_[u];
   if (componentVertices_[c] <= (componentClosed_[c] ? 4 : 3)) return false;
@@ -600,6 +542,7 @@ void Collapser::collapse(int u, int w) {
   vfaces_[u].clear();
   vertexAlive_[u] = 0;
   fixed_[w] = fixed_[w] || fixed_[u];
+  border_[w] = border_[w] || border_[u];
   alias_[u] = w;
   const int c = component_[u];
   savedComponentVertices_.emplace_back(c, componentVertices_[c]);
@@ -657,6 +600,7 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
   };
 
   // The collapses, one per element whose image is an edge; the rules of the structure per edge.
+  int done = 0;
   for (int g = 0; g < o.size; ++g) {
     if (o.a[g] < 0 || o.b[g] < 0) continue;
     const int u0 = current(o.a[g]), w0 = current(o.b[g]);
@@ -671,7 +615,7 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
     // The end of higher rank stays (its lines and flags are the merged vertex's).
     if (ru > rw) collapse(w0, u0);
     else collapse(u0, w0);
-    ++report_.collapses;
+    ++done;
   }
   // Positions; a class of one vertex (an image without its partner) moves, if it may.
   std::array<int, kGroup> survivor;
@@ -748,20 +692,9 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
     if (bad) return refuse(report_.refusedIntersection);
   }
 
-  // Commit: merged quadrics, mirror maps of the survivors, boxes, versions.
+  // Commit: mirror maps of the survivors, boxes, versions.
   for (int c = 0; c < o.classes; ++c) {
     const int s = survivor[c];
-    Quadric q;
-    std::vector<int> members;
-    for (int g = 0; g < o.size; ++g)
-      if (o.cls[g] == c) {
-        if (o.a[g] >= 0) members.push_back(o.a[g]);
-        if (o.b[g] >= 0) members.push_back(o.b[g]);
-      }
-    std::sort(members.begin(), members.end());
-    members.erase(std::unique(members.begin(), members.end()), members.end());
-    for (int v : members) q += quadric_[v];
-    quadric_[s] = q;
     for (int i = 0; i < static_cast<int>(planes_.size()); ++i) {
       const int image = o.cls[o.classElement[c] ^ (1 << i)];
       mirror_[i][s] = image >= 0 ? survivor[image] : -1;
@@ -778,8 +711,11 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
       tree_.update(f, boxOf(pos_[t[0]], pos_[t[1]], pos_[t[2]]));
     }
   }
-  for (int c = 0; c < o.classes; ++c) ++version_[survivor[c]];
+  report_.collapses += done;
   if (o.classes > 1) ++report_.mirroredOperations;
+  // The edges at the survivors get new costs; those at their neighbours (memoryless costs that
+  // changed too) are recomputed when they come up, and go back into the queue if they rose.
+  for (int c = 0; c < o.classes; ++c) ++version_[survivor[c]];
   for (int c = 0; c < o.classes; ++c) pushEdgesOf(survivor[c]);
   return true;
 }
@@ -825,6 +761,7 @@ CollapseResult Collapser::run() {
       if (keepStructure_ && target > 0) {
         report_.structureFaces = faces_;
         keepStructure_ = false;
+        std::fill(rankValid_.begin(), rankValid_.end(), 0);
         passes = 0;
         applied = 0;
         rebuildHeap();

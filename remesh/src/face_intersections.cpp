@@ -32,6 +32,17 @@ bool collinearTriangle(const std::vector<Vec3>& x, const std::array<int, 3>& t) 
   return CGAL::collinear(toPoint3(x[t[0]]), toPoint3(x[t[1]]), toPoint3(x[t[2]]));
 }
 
+// Whether points q, r lie strictly on one side of the plane of triangle t, by a margin far above
+// the rounding of the double-precision test (then no exact predicate is needed to tell).
+bool strictlyOnOneSide(const std::array<Vec3, 3>& t, const Vec3& q, const Vec3& r) {
+  const Vec3 u = t[1] - t[0], w = t[2] - t[0];
+  const Vec3 n = u.cross(w);
+  const double scale = 1e-10 * u.norm() * w.norm();
+  const double dq = n.dot(q - t[0]), dr = n.dot(r - t[0]);
+  const double mq = scale * (q - t[0]).norm(), mr = scale * (r - t[0]).norm();
+  return (dq > mq && dr > mr) || (dq < -mq && dr < -mr);
+}
+
 }  // namespace
 
 bool trianglesIntersect(const std::array<Vec3, 3>& pf, const std::array<int, 3>& f,
@@ -58,6 +69,16 @@ bool trianglesIntersect(const std::array<Vec3, 3>& pf, const std::array<int, 3>&
     }
     return CGAL::coplanar(p(a), p(b), p(c), q(d)) &&
            CGAL::coplanar_orientation(p(a), p(b), p(c), q(d)) == CGAL::POSITIVE;
+  }
+  if (shared == 1) {
+    // The edges opposite the shared corner clear the other triangle's plane: no exact test needed.
+    if (strictlyOnOneSide(pf, pg[(gi + 1) % 3], pg[(gi + 2) % 3]) &&
+        strictlyOnOneSide(pg, pf[(fi + 1) % 3], pf[(fi + 2) % 3]))
+      return false;
+  } else if (strictlyOnOneSide(pf, pg[0], pg[1]) && strictlyOnOneSide(pf, pg[1], pg[2])) {
+    return false;
+  } else if (strictlyOnOneSide(pg, pf[0], pf[1]) && strictlyOnOneSide(pg, pf[1], pf[2])) {
+    return false;
   }
   const Kernel::Triangle_3 tf(p(0), p(1), p(2)), tg(q(0), q(1), q(2));
   if (shared == 1) {

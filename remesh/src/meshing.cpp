@@ -83,7 +83,7 @@ int countPaired(const IndexedMesh& mesh, const std::vector<Plane>& planes) {
 }  // namespace
 
 MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
-                          const ProgressCallback& progress) {
+                          const ProgressCallback& progress, const SurfaceMesh* fitSurface) {
   options.validate();
   MeshingResult result;
   MeshingReport& report = result.report;
@@ -93,8 +93,9 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   // meanwhile: on a large input it costs as much as a fit step.
   std::future<std::unique_ptr<VertexFitTarget>> fitTarget;
   if (options.fit.iterations > 0) {
-    fitTarget = std::async(std::launch::async, [&partition] {
-      return std::make_unique<VertexFitTarget>(toIndexedMesh(partition.split.mesh));
+    const SurfaceMesh& surface = fitSurface ? *fitSurface : partition.split.mesh;
+    fitTarget = std::async(std::launch::async, [&surface] {
+      return std::make_unique<VertexFitTarget>(toIndexedMesh(surface));
     });
   }
 
@@ -127,6 +128,8 @@ MeshingResult extractMesh(const Partition& partition, const MeshingOptions& opti
   input.triangles = mesh.triangles;
   CollapseOptions collapseOptions = options.collapse;
   collapseOptions.targetFaces = options.targetFaces;
+  // A budget is met by the collapses alone: the patch borders would cost accuracy for nothing.
+  collapseOptions.keepStructure = options.targetFaces == 0;
   CollapseResult collapsed = collapseEdges(input, constraints, collapseOptions);
   report.collapse = collapsed.report;
   if (!collapsed.report.note.empty()) report.notes.push_back(collapsed.report.note);

@@ -48,6 +48,7 @@ void MirrorBlendOptions::validate() const {
     throw UsageError("mirror blend: the amount must be in [0, 1]");
   if (!(cutoff > 0.0 && std::isfinite(cutoff)))
     throw UsageError("mirror blend: the cutoff must be > 0");
+  if (!(exact >= 0.0 && exact < cutoff)) throw UsageError("mirror blend: exact must be in [0, cutoff)");
 }
 
 std::vector<Vec3> blendTowardsMirror(const IndexedMesh& mesh, const Plane& plane,
@@ -63,10 +64,12 @@ std::vector<Vec3> blendTowardsMirror(const IndexedMesh& mesh, const Plane& plane
   }
   const double diagonal = boundingBox(x).diagonal();
   const double cutoff = options.cutoff * diagonal;
+  const double exact = options.exact * diagonal;
   const double flat = kDegenerateArea * diagonal * diagonal;
 
   // The moves: amount / 2 of the way to the reflection of the surface point nearest to the
-  // vertex's reflection, faded out between half the cutoff and the cutoff.
+  // vertex's reflection, faded in between `exact` and twice it and out between half the cutoff
+  // and the cutoff.
   std::vector<Vec3> move(x.size(), Vec3::Zero());
   {
     const TriangleTree tree(mesh);
@@ -75,7 +78,9 @@ std::vector<Vec3> blendTowardsMirror(const IndexedMesh& mesh, const Plane& plane
     // Along a Morton curve of the images, each query from its predecessor's answer.
     alongMortonOrder(images, 256, [&](std::size_t i, int hint) {
       const TriangleTree::Closest c = tree.closest(images[i], hint);
-      const double w = std::clamp(2.0 - 2.0 * std::sqrt(c.squaredDistance) / cutoff, 0.0, 1.0);
+      const double d = std::sqrt(c.squaredDistance);
+      double w = std::clamp(2.0 - 2.0 * d / cutoff, 0.0, 1.0);
+      if (exact > 0.0) w *= std::clamp(d / exact - 1.0, 0.0, 1.0);
       if (w > 0.0) move[i] = 0.5 * options.amount * w * (plane.reflectPoint(c.point) - x[i]);
       return c.triangle;
     });

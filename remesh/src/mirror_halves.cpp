@@ -21,6 +21,8 @@ namespace symremesh {
 void MirrorHalvesOptions::validate() const {
   if (!(tolerance >= 0.0 && tolerance < 0.1))
     throw UsageError("mirror tolerance must be in [0, 0.1) of the diagonal");
+  if (!(coverage > 0.0 && coverage <= 1.0))
+    throw UsageError("mirror coverage must be in (0, 1]");
   if (!(minArea >= 0.0 && minArea <= 1.0))
     throw UsageError("mirror minimum area must be in [0, 1]");
 }
@@ -31,8 +33,8 @@ namespace {
 // (a detected plane is placed to about 1e-6 of it: afa80697…, one of the ShapeNet soups, mirrors
 // vertex for vertex within 6.8e-6 about its detected plane).
 constexpr double kTwinDistance = 1e-5;
-// A component with at least this fraction of its area on faces with twins is left as it is.
-constexpr double kTwinnedFraction = 0.99;
+// A component whose faces all have twins is left as it is (to rounding of the area sums).
+constexpr double kTwinnedFraction = 1.0 - 1e-9;
 
 std::string rejectedForArea(double fraction) {
   return "the components that are mirror images cover " +
@@ -167,15 +169,16 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
   for (std::size_t f = 0; f < nf; ++f) {
     const int c = component[f];
     const auto& t = in.triangles[f];
-    if (keep[c] == -2 || (selfImage(c) && faceSide(f) == -keep[c])) continue;
+    // A face in the plane (a fold touching it) is dropped with the replaced side: the kept
+    // side's faces along it meet their reflections there.
+    if (keep[c] == -2 || (selfImage(c) && (faceSide(f) == -keep[c] || faceSide(f) == 0))) continue;
     const bool moved = keep[c] != 0;
     out.mesh.triangles.push_back(
         {keepVertex(t[0], moved), keepVertex(t[1], moved), keepVertex(t[2], moved)});
     out.originalFace.push_back(split.originalFace[f]);
     out.stands.push_back(c);
     out.mirroredFace.push_back(moved);
-    if (moved && !(selfImage(c) && faceSide(f) == 0))
-      source.push_back(f);  // a face in the plane is its own image
+    if (moved) source.push_back(f);
   }
   // ... then every kept face of a mirrored component is added reflected and reversed.
   auto reflectVertex = [&](int v, bool self) {
@@ -226,11 +229,16 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
   // surface (the maps' distances are fractions of the diagonal). A scan stops here.
   std::vector<std::vector<char>> nearby(planes.size(), std::vector<char>(count, 1));
   bool any = false;
+  std::vector<int> facesIn(count, 0);
+  for (std::size_t f = 0; f < nf; ++f) facesIn[component[f]] += 1;
   for (std::size_t k = 0; k < planes.size(); ++k) {
+    std::vector<int> far(count, 0);
     for (std::size_t f = 0; f < nf; ++f)
-      if (maps.face[k][f] < 0 || maps.distance[k][f] > options.tolerance)
-        nearby[k][component[f]] = 0;
-    for (int c = 0; c < count; ++c) any |= nearby[k][c] != 0;
+      if (maps.face[k][f] < 0 || maps.distance[k][f] > options.tolerance) far[component[f]] += 1;
+    for (int c = 0; c < count; ++c) {
+      nearby[k][c] = far[c] <= (1.0 - options.coverage) * facesIn[c];
+      any |= nearby[k][c] != 0;
+    }
   }
   if (!any) return result;
   const IndexedMesh in = toIndexedMesh(split.mesh);
@@ -339,7 +347,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
             far[i] = tree.squaredDistance(plane.reflectPoint(points[i])) > limit * limit;
           },
           256);
-      verified[c] = std::find(far.begin(), far.end(), 1) == far.end();
+      verified[c] = std::count(far.begin(), far.end(), 1) <= (1.0 - options.coverage) * far.size();
     }
     for (int c = 0; c < count; ++c)
       if (im[c] >= 0 && !(verified[c] && verified[im[c]] && im[im[c]] == c)) im[c] = -1;
@@ -378,9 +386,11 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
         keep[o] = first ? -2 : 2;
       }
     }
-    // Phase 6: components whose mirrored faces do not have the topology they had are left alone
-    // (a component touching the plane at a vertex, say), until every mirrored one has.
-    for (int round = 0; round < 4; ++round) {
+    // Phase 6: a component whose mirrored faces do not have the topology it had (touching the
+    // plane at a vertex, say, or a handle on one side only) keeps its other side instead, and if
+    // that fails too, is left alone; until every mirrored one has its topology.
+    std::vector<char> flipped(count, 0);
+    for (int round = 0; round < 6; ++round) {
       const Rebuilt r = rebuild(in, split, component, keep, im, side, planes, static_cast<int>(k));
       std::vector<std::vector<int>> standing(count);
       for (std::size_t f = 0; f < r.stands.size(); ++f)
@@ -392,9 +402,14 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
         Topology after;
         if (manifold[c] && topologyOf(subMesh(r.mesh, standing[c]), after) && after == was)
           continue;
+        changed = true;
+        if ((keep[c] == 1 || keep[c] == -1) && !flipped[c]) {
+          flipped[c] = 1;
+          keep[c] = -keep[c];
+          continue;
+        }
         if (keep[c] == 2 || keep[c] == -2) keep[im[c]] = 0;
         keep[c] = 0;
-        changed = true;
       }
       if (!changed) break;
     }

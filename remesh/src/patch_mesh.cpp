@@ -3,6 +3,7 @@
 #include "symremesh/remesh/patch_mesh.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/remesh/mirror_halves.h"
 #include "symremesh/remesh/mirror_map.h"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <map>
 #include <numeric>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 namespace symremesh {
@@ -303,10 +305,64 @@ void mirrorFollowerLabels(PatchMesh& pm, const Partition& partition, const std::
   keepLargestPieces(pm);
 }
 
+// The vertex mirror maps: per plane, the partner within kMirrorVertexTolerance of each vertex's
+// reflection. In the planes perpendicular to every earlier one (the first always), the
+// partners are then moved onto exact mirror images (each pair to the mean of one and the other's
+// reflection, a vertex that is its own partner onto the plane), so the collapses can keep them
+// exact; a pair whose move turns a face over stays where it was, unpaired.
+void snapMirrorPairs(PatchMesh& pm) {
+  const int nv = pm.numVertices();
+  const double tolerance = kMirrorVertexTolerance * pm.diagonal;
+  std::vector<Plane> snapped;
+  for (const Plane& plane : pm.planes) {
+    std::vector<int> map = mirrorVertices(pm.positions, plane, tolerance);
+    bool perpendicular = true;
+    for (const Plane& p : snapped) perpendicular &= perpendicularPlanes(p, plane);
+    if (perpendicular) {
+      snapped.push_back(plane);
+      const std::vector<Vec3> before = pm.positions;
+      std::vector<char> moved(nv, 0);
+      for (int v = 0; v < nv; ++v) {
+        const int w = map[v];
+        if (w < 0 || w < v) continue;
+        const Vec3 p = w == v ? Vec3(before[v] - plane.signedDistance(before[v]) * plane.normal())
+                              : Vec3(0.5 * (before[v] + plane.reflectPoint(before[w])));
+        pm.positions[v] = p;
+        if (w != v) pm.positions[w] = plane.reflectPoint(p);
+        moved[v] = moved[w] = 1;
+      }
+      // A face turned over (or flattened) by the moves: its pairs go back and unpair.
+      for (int round = 0; round < 2; ++round) {
+        bool reverted = false;
+        for (const auto& t : pm.triangles) {
+          if (!moved[t[0]] && !moved[t[1]] && !moved[t[2]]) continue;
+          const Vec3 was = (before[t[1]] - before[t[0]]).cross(before[t[2]] - before[t[0]]);
+          const Vec3 now = (pm.positions[t[1]] - pm.positions[t[0]]).cross(pm.positions[t[2]] - pm.positions[t[0]]);
+          if (now.dot(was) > 0.5 * was.squaredNorm()) continue;
+          for (int v : t) {
+            if (!moved[v]) continue;
+            const int w = map[v];
+            pm.positions[v] = before[v];
+            moved[v] = 0;
+            map[v] = -1;
+            if (w >= 0) pm.positions[w] = before[w], moved[w] = 0, map[w] = -1;
+            reverted = true;
+          }
+        }
+        if (!reverted) break;
+      }
+    }
+    pm.vertexMirror.push_back(std::move(map));
+  }
+}
+
 }  // namespace
 
 std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane& plane,
                                 double tolerance) {
+  const int n = static_cast<int>(positions.size());
+  std::vector<int> mirror(n, -1);
+  if (!(tolerance > 0.0)) return mirror;
   const double cell = 4.0 * tolerance;
   using Cell = std::array<std::int64_t, 3>;
   auto cellOf = [cell](const Vec3& p) {
@@ -320,28 +376,40 @@ std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane&
   };
   std::unordered_multimap<std::uint64_t, int> grid;
   grid.reserve(positions.size() * 2);
-  for (int v = 0; v < static_cast<int>(positions.size()); ++v) grid.emplace(hash(cellOf(positions[v])), v);
-  std::vector<int> mirror(positions.size(), -1);
-  for (int v = 0; v < static_cast<int>(positions.size()); ++v) {
+  for (int v = 0; v < n; ++v) grid.emplace(hash(cellOf(positions[v])), v);
+  // Every pair (v <= w) within the tolerance: with cells four tolerances wide, a match lies in
+  // the image's cell or its neighbour towards the nearer side along each axis (eight cells).
+  struct Candidate {
+    double distance;
+    int v, w;
+    bool operator<(const Candidate& o) const {
+      return std::tie(distance, v, w) < std::tie(o.distance, o.v, o.w);
+    }
+  };
+  std::vector<Candidate> candidates;
+  for (int v = 0; v < n; ++v) {
     const Vec3 r = plane.reflectPoint(positions[v]);
     const Cell base = cellOf(r);
     Cell step{};
     for (int i = 0; i < 3; ++i) step[i] = r[i] / cell - std::floor(r[i] / cell) < 0.5 ? -1 : 1;
-    double best = tolerance;
     for (int corner = 0; corner < 8; ++corner) {
       Cell c = base;
       for (int i = 0; i < 3; ++i)
         if (corner & (1 << i)) c[i] += step[i];
       auto range = grid.equal_range(hash(c));
       for (auto it = range.first; it != range.second; ++it) {
-        const double d = (positions[it->second] - r).norm();
-        if (d < best || (d == best && mirror[v] >= 0 && it->second < mirror[v]) || (d == best && mirror[v] < 0)) {
-          best = d;
-          mirror[v] = it->second;
-        }
+        const int w = it->second;
+        if (w < v) continue;
+        const double d = (positions[w] - r).norm();
+        if (d <= tolerance) candidates.push_back({d, v, w});
       }
     }
   }
+  // One partner each, the closest pairs first (duplicate vertices would leave a nearest-only map
+  // one-sided).
+  std::sort(candidates.begin(), candidates.end());
+  for (const Candidate& c : candidates)
+    if (mirror[c.v] < 0 && mirror[c.w] < 0) mirror[c.v] = c.w, mirror[c.w] = c.v;
   return mirror;
 }
 
@@ -500,10 +568,8 @@ PatchMesh buildPatchMesh(const Partition& partition, double minPatchFraction, bo
       for (int v : pm.triangles[f]) pm.vertexFaces[fill[v]++] = f;
   }
 
-  // Phase 5: vertex mirror maps.
-  for (const Plane& plane : pm.planes) {
-    pm.vertexMirror.push_back(mirrorVertices(pm.positions, plane, kMirrorVertexTolerance * pm.diagonal));
-  }
+  // Phase 5: vertex mirror maps, and mutual partners made exact mirror images.
+  snapMirrorPairs(pm);
 
   // Phase 6: components and their Euler characteristic and border edges.
   std::vector<int> parent(nv);

@@ -7,6 +7,7 @@
 #include "symremesh/core/morton.h"
 #include "symremesh/core/parallel.h"
 #include "symremesh/core/triangle_tree.h"
+#include "symremesh/remesh/patch_mesh.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
@@ -60,38 +61,15 @@ MirrorGroups findMirrorGroups(const std::vector<Vec3>& positions, const std::vec
   };
   std::vector<std::vector<Mat3>> constraints(n);  // per root: matrices C with C δ_root = 0
 
-  // Hash grid of cell `tolerance` x 4 over the positions.
-  const double cell = 4.0 * tolerance;
-  auto key = [&](const Vec3& p) {
-    const auto q = [&](double x) {
-      const double c = std::clamp(std::floor(x / cell), -1e18, 1e18);  // far cells may share a key
-      return static_cast<std::int64_t>(c) & 0x1fffff;
-    };
-    return (q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z());
-  };
-  std::unordered_multimap<std::int64_t, int> grid;
-  grid.reserve(2 * n);
-  for (int v = 0; v < n; ++v) grid.emplace(key(positions[v]), v);
-  auto near = [&](const Vec3& p) {
-    int best = -1;
-    double bestD = tolerance;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto range = grid.equal_range(key(p + cell * Vec3(dx, dy, dz)));
-          for (auto it = range.first; it != range.second; ++it) {
-            const double d = (positions[it->second] - p).norm();
-            if (d <= bestD) bestD = d, best = it->second;
-          }
-        }
-    return best;
-  };
   std::vector<char> linked(n, 0);
   for (const Plane& plane : planes) {
     const Vec3 m = plane.normal();
     const Mat3 reflection = Mat3::Identity() - 2.0 * m * m.transpose();
+    // One partner each, closest first: coincident vertices (touching pieces of a soup) would make
+    // a nearest-vertex map one-sided.
+    const std::vector<int> partner = mirrorVertices(positions, plane, tolerance);
     for (int v = 0; v < n; ++v) {
-      const int w = near(plane.reflectPoint(positions[v]));
+      const int w = partner[v];
       if (w < 0 || w < v) continue;  // each pair once (w == v: on the plane)
       linked[v] = linked[w] = 1;
       // δ_w = R δ_v.

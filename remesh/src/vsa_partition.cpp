@@ -246,8 +246,9 @@ struct VsaPartitioner::Impl {
       start = std::chrono::steady_clock::now();
       MirroredHalves mirrored =
           mirrorHalves(part.split, part.planes, maps, component, numComponents, options.mirror);
-      mirror = {mirrored.plane,   mirrored.components,      mirrored.area,
-                mirrored.twinned, mirrored.totalComponents, mirrored.rejected};
+      mirror = {mirrored.plane,           mirrored.components,      mirrored.area,
+                mirrored.twinned,         mirrored.totalComponents, mirrored.rejected,
+                options.mirror.tolerance, options.mirror.coverage};
       if (mirrored.plane >= 0) {
         // Only at the planes the mirror plane maps onto themselves (itself, planes perpendicular
         // to it): the kept side was cut at any other plane q and the reflected side along q's

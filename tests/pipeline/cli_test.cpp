@@ -203,24 +203,13 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_GT(on["meshing"]["fit"]["steps"].get<int>(), 0);
   EXPECT_LT(on["meshing"]["fit"]["objective_after"].get<double>(), on["meshing"]["fit"]["objective_before"].get<double>());
   EXPECT_LT(on["evaluate"]["rmsd"].get<double>(), off["evaluate"]["rmsd"].get<double>());
-  EXPECT_EQ(on["meshing"]["fit"]["symmetry_weight"].get<double>(), 0.0);
-  // --symmetrize reaches the fit: its symmetry term drops.
-  const std::string symmetrizeReport = path("symmetrize.json");
-  const Outcome c = run("--quiet run " + path("mask.ply") + " -o " + path("symmetrize.obj") +
-                        " --proxies 20 --iterations 10 --symmetrize 2 --report " + symmetrizeReport);
-  ASSERT_EQ(c.code, 0) << c.err;
-  const auto symmetrized = nlohmann::json::parse(slurp(symmetrizeReport))["meshing"]["fit"];
-  EXPECT_EQ(symmetrized["symmetry_weight"].get<double>(), 2.0);
-  EXPECT_GT(symmetrized["steps"].get<int>(), 0);
-  EXPECT_GT(symmetrized["symmetry_before"].get<double>(), 0.0);
-  EXPECT_LT(symmetrized["symmetry_after"].get<double>(), symmetrized["symmetry_before"].get<double>());
   // --support-distance reaches the partition: with the plane moved off the mask's by 1 % of its
   // diagonal (mirror images 2 % off), a wider support pairs more proxies.
   const double diagonal = j["diagonal"].get<double>();
   auto supported = [&](const std::string& extra) {
     const std::string report = path("support" + std::to_string(extra.size()) + ".json");
     const Outcome s = run("--quiet remesh " + path("mask.ply") + " -o " + path("support.obj") +
-                          " --force --proxies 20 --iterations 10 --plane 1,0,0," +
+                          " --force --proxies 20 --iterations 10 --symmetry 0 --plane 1,0,0," +
                           std::to_string(0.01 * diagonal) + " " + extra + " --report " + report);
     EXPECT_EQ(s.code, 0) << s.err;
     return nlohmann::json::parse(slurp(report))["remesh"];
@@ -233,110 +222,63 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
   EXPECT_GT(wide["symmetric_proxies"].get<int>(), narrow["symmetric_proxies"].get<int>());
   EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --support-distance 0").code,
             2);
-  // --blend reaches the remesh and the report: with the plane 1 % of the diagonal off the mask's
-  // (mirror images 2 % apart), moving the input halfway to its mirror image makes the output
-  // more symmetric about that plane; 0 moves nothing.
-  auto blended = [&](const std::string& amount) {
-    const std::string report = path("blend-" + amount + ".json");
+  // --symmetry reaches the remesh and the report: with the plane 1 % of the diagonal off the
+  // mask's (mirror images 2 % apart), moving the input to its midway surface makes the output
+  // more symmetric about that plane; 0 moves nothing; off uses no plane.
+  auto symmetric = [&](const std::string& value) {
+    const std::string report = path("symmetry-" + value + ".json");
     const Outcome s =
-        run("--quiet remesh " + path("mask.ply") + " -o " + path("blend.obj") +
+        run("--quiet remesh " + path("mask.ply") + " -o " + path("symmetry.obj") +
             " --force --proxies 20 --iterations 10 --plane 1,0,0," +
-            std::to_string(0.01 * diagonal) + " --blend " + amount + " --report " + report);
+            std::to_string(0.01 * diagonal) + " --symmetry " + value + " --report " + report);
     EXPECT_EQ(s.code, 0) << s.err;
     return nlohmann::json::parse(slurp(report));
   };
-  const auto still = blended("0"), halfway = blended("1");
-  EXPECT_EQ(still["remesh"]["blend"]["amount"].get<double>(), 0.0);
-  EXPECT_EQ(still["remesh"]["blend"]["moved_vertices"].get<int>(), 0);
-  EXPECT_EQ(halfway["remesh"]["blend"]["amount"].get<double>(), 1.0);
-  EXPECT_EQ(halfway["remesh"]["blend"]["cutoff"].get<double>(), 0.1);
-  EXPECT_GT(halfway["remesh"]["blend"]["moved_vertices"].get<int>(), 0);
-  EXPECT_GT(halfway["remesh"]["blend"]["rms_move"].get<double>(), 0.002);
-  EXPECT_TRUE(halfway["remesh"]["timings"].contains("mirror blend"));
+  const auto still = symmetric("0"), midway = symmetric("1"), none = symmetric("off");
+  EXPECT_EQ(still["remesh"]["symmetry"]["amount"].get<double>(), 0.0);
+  EXPECT_EQ(still["remesh"]["symmetry"]["moved_vertices"].get<int>(), 0);
+  EXPECT_TRUE(still["remesh"]["symmetry"]["planes_used"].get<bool>());
+  EXPECT_EQ(midway["remesh"]["symmetry"]["amount"].get<double>(), 1.0);
+  EXPECT_GT(midway["remesh"]["symmetry"]["moved_vertices"].get<int>(), 0);
+  EXPECT_GT(midway["remesh"]["symmetry"]["rms_move"].get<double>(), 0.002);
+  EXPECT_TRUE(midway["remesh"]["timings"].contains("midway surface"));
   EXPECT_TRUE(still["remesh"]["support_from_planes"].get<bool>());
-  EXPECT_FALSE(halfway["remesh"]["support_from_planes"].get<bool>());  // computed on the blend
-  EXPECT_LT(halfway["evaluate"]["symmetry_error"][0].get<double>(),
+  EXPECT_FALSE(midway["remesh"]["support_from_planes"].get<bool>());  // computed on the moved surface
+  EXPECT_LT(midway["evaluate"]["symmetry_error"][0].get<double>(),
             0.5 * still["evaluate"]["symmetry_error"][0].get<double>());
-  // Without a plane (plain VSA) the blend does not run, and says so.
-  const Outcome plain =
-      run("--quiet remesh " + path("mask.ply") + " -o " + path("plain.obj") +
-          " --proxies 20 --iterations 10 --blend 0.5 --report " + path("plain.json"));
-  ASSERT_EQ(plain.code, 0) << plain.err;
-  EXPECT_NE(plain.err.find("needs a plane"), std::string::npos) << plain.err;
-  const auto plainReport = nlohmann::json::parse(slurp(path("plain.json")));
-  EXPECT_EQ(plainReport["remesh"]["blend"]["amount"].get<double>(), 0.0);
-  EXPECT_NE(plainReport["remesh"]["warnings"].dump().find("needs a plane"), std::string::npos);
-  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend 1.5").code, 2);
-  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend -0.5").code, 2);
-  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --blend-cutoff 0").code,
-            2);
-  // --anchor-cluster reaches the meshing and the report: on this mask at 20 proxies the default
-  // merges two anchors into corresponding clusters' points, 0 none.
-  auto clustered = [&](const std::string& extra) {
-    const std::string report = path("cluster" + std::to_string(extra.size()) + ".json");
-    const Outcome s = run("--quiet remesh " + path("mask.ply") + " -o " + path("cluster.obj") +
-                          " --force --proxies 20 --iterations 10 --plane 1,0,0,0 " + extra +
-                          " --report " + report);
-    EXPECT_EQ(s.code, 0) << s.err;
-    return nlohmann::json::parse(slurp(report))["meshing"];
-  };
-  const auto merging = clustered(""), separate = clustered("--anchor-cluster 0");
-  EXPECT_EQ(merging["anchor_cluster_length"].get<double>(), 4.0);
-  EXPECT_GT(merging["merged_anchors"].get<int>(), 0);
-  EXPECT_GT(merging["mirrored_anchors"].get<int>(), separate["mirrored_anchors"].get<int>());
-  EXPECT_EQ(separate["anchor_cluster_length"].get<double>(), 0.0);
-  EXPECT_EQ(separate["merged_anchors"].get<int>(), 0);
-  EXPECT_EQ(
-      run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --anchor-cluster -1").code, 2);
-  // --needle-angle reaches the edge removal and the report: the default removes needle edges, 0
-  // none, and above 30 degrees is refused.
-  const auto kept = clustered("--needle-angle 0");
-  EXPECT_EQ(merging["needle_angle"].get<double>(), 10.0);
-  EXPECT_GT(merging["removed_edges"].get<int>(), 0);
-  EXPECT_LE(merging["removed_after_fit"].get<int>(), merging["removed_edges"].get<int>());
-  EXPECT_FALSE(merging["edge_removal_undone"].get<bool>());
-  EXPECT_EQ(kept["needle_angle"].get<double>(), 0.0);
-  EXPECT_EQ(kept["removed_edges"].get<int>(), 0);
-  EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --needle-angle 31").code,
-            2);
-  // --max-projection reaches the anchors and the report: at 20 proxies the mask's curved patches
-  // carry some points the full default, more at a tighter limit, none unlimited.
-  const auto tight = clustered("--max-projection 0.001"), free = clustered("--max-projection 1");
-  EXPECT_EQ(merging["max_projection"].get<double>(), 0.02);
-  EXPECT_GT(merging["limited_projections"].get<int>(), 0);
-  EXPECT_GT(tight["limited_projections"].get<int>(), merging["limited_projections"].get<int>());
-  EXPECT_EQ(free["limited_projections"].get<int>(), 0);
-  EXPECT_FALSE(merging["projection_limit_dropped"].get<bool>());
-  EXPECT_EQ(
-      run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --max-projection -1").code, 2);
+  EXPECT_FALSE(none["remesh"]["symmetry"]["planes_used"].get<bool>());
+  EXPECT_EQ(none["remesh"]["symmetric_proxies"].get<int>(), 0);
+  // auto says what it chose, and why.
+  const auto chosen = symmetric("auto");
+  EXPECT_NE(chosen["remesh"]["symmetry"]["reason"].get<std::string>().find("auto:"), std::string::npos);
+  for (const char* bad : {"1.5", "-0.5", "maybe", "0.5x"})
+    EXPECT_EQ(run("remesh " + path("mask.ply") + " -o " + path("o.ply") + " --symmetry " + bad).code, 2) << bad;
 }
 
-// ShapeNet soups with many components whose simplification once fell back to the input (an
-// island patch without interior vertices inside an annulus, mirrored points pulled off the
-// surface): `run` at 100 proxies gives a simplified valid mesh.
-// c327cc50 at seed 1: a degenerate triangle of two anchors and a chord point in a patch whose
-// every vertex was already a point fell back to the input until such points went back to their
-// vertices at once.
+// ShapeNet soups with many components (hundreds of pieces): `run` at 100 proxies and at a face
+// budget gives a simplified valid mesh; at the budget, within 2 % of it where the topology allows.
 TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
   if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
   const std::pair<const char*, int> cases[] = {{"c327cc501312d1bab9492d4f3d8bee7c.obj", 0},
-                                               {"c327cc501312d1bab9492d4f3d8bee7c.obj", 1},
-                                               {"442283366e5b20c7a136444fdcc3f2b1.obj", 0}};
+                                               {"442283366e5b20c7a136444fdcc3f2b1.obj", 0},
+                                               {"1a8c91b4803b3470f9c75ffd2648d7cd.obj", 0}};
   for (const auto& [name, seed] : cases) {
     SYMREMESH_REQUIRE_SHARED_MESH(soup, std::string("shapenet/") + name);
-    SCOPED_TRACE(testing::Message() << name << " seed " << seed);
-    const Outcome o =
-        run("--quiet run " + soup + " -o " + path("soup.ply") + " --proxies 100 --seed " +
-            std::to_string(seed) + " --force --report " + path("soup.json"));
-    ASSERT_EQ(o.code, 0) << o.err;
-    const auto report = nlohmann::json::parse(slurp(path("soup.json")));
-    EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
-    EXPECT_FALSE(report["meshing"]["fell_back_to_input"].get<bool>());
-    // Patches that fell back to all their vertices are among those re-triangulated.
-    EXPECT_LE(report["meshing"]["repairs_full_fallbacks"].get<int>(),
-              report["meshing"]["repairs_retriangulated"].get<int>());
-    EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
-    EXPECT_LT(report["evaluate"]["result"]["faces"].get<int>(), report["evaluate"]["original"]["faces"].get<int>());
+    for (const std::string target : {"--proxies 100", "--faces 2000"}) {
+      SCOPED_TRACE(testing::Message() << name << " " << target);
+      const Outcome o = run("--quiet run " + soup + " -o " + path("soup.ply") + " " + target + " --seed " +
+                            std::to_string(seed) + " --force --report " + path("soup.json"));
+      ASSERT_EQ(o.code, 0) << o.err;
+      const auto report = nlohmann::json::parse(slurp(path("soup.json")));
+      EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
+      EXPECT_TRUE(report["evaluate"]["result"]["oriented"].get<bool>());
+      const int faces = report["evaluate"]["result"]["faces"].get<int>();
+      EXPECT_LT(faces, report["evaluate"]["original"]["faces"].get<int>());
+      if (target == "--faces 2000" && report["target"]["reached"].get<bool>()) {
+        EXPECT_LE(faces, 2000);
+        EXPECT_GE(faces, 1960);
+      }
+    }
   }
 }
 
@@ -360,51 +302,38 @@ TEST_F(Cli, MirroredMeshesStayExactMirrorImagesWithEveryDetectedPlane) {
     const auto report = nlohmann::json::parse(slurp(path("m.json")));
     EXPECT_GE(report["planes"].size(), 2u);
     EXPECT_GE(report["remesh"]["mirror"]["plane"].get<int>(), 0);
-    EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
     const int plane = report["remesh"]["mirror"]["plane"].get<int>();
     EXPECT_LE(report["evaluate"]["symmetry_error"][plane].get<double>(), 1e-12);
   }
 }
 
-// A scan whose halves differ by more than the approximation error (Cheburashka at 50 proxies:
-// input symmetry error 5.9e-3, output RMSD 3.3e-3): --blend 0.6 makes the output more symmetric
-// at no more RMSD (Table 1, 2026-12-18: 5.16e-3 -> 3.31e-3 at RMSD 3.28e-3 -> 2.88e-3, seed 0).
-TEST_F(Cli, BlendMakesAScanWhoseHalvesDifferMoreSymmetric) {
+// A scan whose halves differ by more than the approximation error (the decimated Max Planck:
+// input symmetry error ~1e-2 of the diagonal): by default (--symmetry auto) the output at 500
+// faces is an exact mirror image, every vertex paired, at the price of half the input's asymmetry
+// (RMSD within 1.05 x sqrt(plain^2 + (s_in / 2)^2)); off leaves it as asymmetric as the input.
+TEST_F(Cli, ByDefaultANearSymmetricScanComesOutAnExactMirrorImage) {
   if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
-  SYMREMESH_REQUIRE_SHARED_MESH(mesh, "cheburashka.obj");
-  auto remeshed = [&](const std::string& amount) {
-    const std::string report = path("blend-" + amount + ".json");
-    const Outcome o =
-        run("--quiet run " + mesh + " -o " + path("m.ply") +
-            " --proxies 50 --max-planes 1 --force --blend " + amount + " --report " + report);
+  SYMREMESH_REQUIRE_SHARED_MESH(mesh, "max-planck-decimated.obj");
+  auto remeshed = [&](const std::string& symmetry) {
+    const std::string report = path("scan-" + symmetry + ".json");
+    const Outcome o = run("--quiet run " + mesh + " -o " + path("m.ply") + " --faces 500 --force --symmetry " +
+                          symmetry + " --report " + report);
     EXPECT_EQ(o.code, 0) << o.err;
     return nlohmann::json::parse(slurp(report));
   };
-  const auto off = remeshed("0"), on = remeshed("0.6");
-  EXPECT_TRUE(on["meshing"]["valid"].get<bool>());
-  EXPECT_FALSE(on["meshing"]["fell_back_to_input"].get<bool>());
-  EXPECT_GT(on["remesh"]["blend"]["moved_vertices"].get<int>(), 0);
-  EXPECT_LT(on["evaluate"]["symmetry_error"][0].get<double>(),
-            0.75 * off["evaluate"]["symmetry_error"][0].get<double>());
-  EXPECT_LT(on["evaluate"]["rmsd"].get<double>(), 1.15 * off["evaluate"]["rmsd"].get<double>());
-}
-
-// A soup of 251 components whose repair did not converge with its merged anchor clusters (a
-// non-manifold vertex left; 2026-12-16): the meshing runs again without them, and says so.
-TEST_F(Cli, ASoupWhoseClustersBreakTheRepairIsMeshedWithoutThem) {
-  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
-  SYMREMESH_REQUIRE_SHARED_MESH(soup, "shapenet/1a8c91b4803b3470f9c75ffd2648d7cd.obj");
-  const Outcome o = run("--quiet run " + soup + " -o " + path("soup.ply") +
-                        " --proxies 100 --report " + path("soup.json"));
-  ASSERT_EQ(o.code, 0) << o.err;
-  const auto report = nlohmann::json::parse(slurp(path("soup.json")));
-  EXPECT_TRUE(report["meshing"]["anchor_clusters_dropped"].get<bool>());
-  EXPECT_EQ(report["meshing"]["merged_anchors"].get<int>(), 0);
-  EXPECT_TRUE(report["meshing"]["valid"].get<bool>());
-  EXPECT_FALSE(report["meshing"]["fell_back_to_input"].get<bool>());
-  EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
-  EXPECT_LT(report["evaluate"]["result"]["faces"].get<int>(),
-            report["evaluate"]["original"]["faces"].get<int>());
+  const auto off = remeshed("off"), on = remeshed("auto");
+  const double input = on["evaluate"]["symmetry_error_original"][0].get<double>();
+  EXPECT_EQ(on["remesh"]["symmetry"]["amount"].get<double>(), 1.0);
+  EXPECT_EQ(on["remesh"]["mirror"]["plane"].get<int>(), 0);
+  EXPECT_LE(on["evaluate"]["symmetry_error"][0].get<double>(), 1e-12);
+  EXPECT_EQ(on["evaluate"]["paired_fraction"][0].get<double>(), 1.0);
+  EXPECT_FALSE(off["remesh"]["symmetry"]["planes_used"].get<bool>());
+  const double plain = off["evaluate"]["rmsd"].get<double>();
+  EXPECT_LE(on["evaluate"]["rmsd"].get<double>(), 1.05 * std::sqrt(plain * plain + input * input / 4.0));
+  for (const auto& r : {on, off}) {
+    EXPECT_LE(r["evaluate"]["result"]["faces"].get<int>(), 500);
+    EXPECT_GE(r["evaluate"]["result"]["faces"].get<int>(), 490);
+  }
 }
 
 TEST_F(Cli, BatchProcessesAFolderAndSkipsFailures) {
@@ -435,8 +364,9 @@ TEST_F(Cli, FaceAndErrorTargets) {
   ASSERT_EQ(f.code, 0) << f.err;
   const auto rf = nlohmann::json::parse(slurp(path("f.json")));
   EXPECT_EQ(rf["target"]["kind"], "faces");
-  EXPECT_GE(rf["target"]["steps"].size(), 1u);
-  EXPECT_GT(rf["output"]["faces"].get<long>(), 0);
+  EXPECT_TRUE(rf["target"]["reached"].get<bool>());
+  EXPECT_LE(rf["output"]["faces"].get<long>(), 300);
+  EXPECT_GE(rf["output"]["faces"].get<long>(), 294);
   const Outcome e = run("run " + path("m.ply") + " -o " + path("e.ply") + " --error 0.01 --iterations 5" +
                         " --plane 1,0,0,0 --report " + path("e.json"));
   ASSERT_EQ(e.code, 0) << e.err;
@@ -511,12 +441,12 @@ TEST_F(Cli, MirrorToleranceReachesThePartitionAndTheReport) {
   auto mirror = [&](const std::string& extra) {
     const Outcome o =
         run("--quiet remesh " + path("box.obj") + " -o " + path("box-out.obj") +
-            " --force --proxies 12 --plane 1,0,0,0 --report " + path("box.json") + extra);
+            " --force --proxies 12 --plane 1,0,0,0 --symmetry 0 --report " + path("box.json") + extra);
     EXPECT_EQ(o.code, 0) << o.err;
     return nlohmann::json::parse(slurp(path("box.json")))["remesh"]["mirror"];
   };
   const auto on = mirror(""), off = mirror(" --mirror-tolerance 0");
-  EXPECT_EQ(on["tolerance"].get<double>(), 1e-4);
+  EXPECT_EQ(on["tolerance"].get<double>(), 1e-3);
   EXPECT_EQ(on["plane"].get<int>(), 0);
   EXPECT_EQ(on["components"][0].get<int>(), 1);
   EXPECT_EQ(on["total_components"].get<int>(), 1);

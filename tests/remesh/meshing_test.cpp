@@ -54,15 +54,16 @@ MeshingResult meshOf(const Partition& partition, const MeshingOptions& options =
 
 // A planted input remeshed with its plane at 50 proxies (30 Lloyd iterations, 5 under the
 // sanitizers), checked valid; the result and its symmetry error (50,000 samples) and fraction of
-// faces that are mirror images to 1e-6 of the diagonal. Without mirroring by default: these tests
-// are about meshing the planted halves themselves, not a mirrored copy of one of them.
+// faces that are mirror images to 1e-6 of the diagonal. Halves within the mirror tolerance are
+// made one triangulation first (mirror_halves.h), as `run` does.
 struct PlantedRemesh {
   RemeshResult result;
   double symmetryError = 0.0;
   double mirroredFaces = 0.0;
 };
 PlantedRemesh remeshPlanted(const IndexedMesh& input, const Plane& plane,
-                            const MeshingOptions& meshing = {}, double mirrorTolerance = 0.0) {
+                            const MeshingOptions& meshing = {},
+                            double mirrorTolerance = MirrorHalvesOptions{}.tolerance) {
   SymmetryPlane symmetry;
   symmetry.plane = plane;
   RemeshOptions options;
@@ -265,6 +266,8 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
   options.partition.proxies = underSanitizer() ? 100 : 600;
   options.partition.iterations = underSanitizer() ? 3 : 15;
   const RemeshResult plain = remeshSurface(repaired.mesh, {}, options);
+  options.symmetry.mode = SymmetryOptions::Mode::kAmount;  // the partition's pairing alone
+  options.symmetry.amount = 0.0;
   const RemeshResult symmetric = remeshSurface(repaired.mesh, {plane}, options);
   const double plainError = evaluate(input, toIndexedMesh(plain.mesh), {}, fast).rmsd;
   const double symmetricError = evaluate(input, toIndexedMesh(symmetric.mesh), {}, fast).rmsd;
@@ -383,24 +386,22 @@ TEST(RemeshSurface, SpotComesOutAnExactMirrorImage) {
 // At 50 proxies and each seed: a valid output, every anchor paired, an exact mirror image in the
 // first plane.
 void expectExactMirrorAt50Proxies(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
-                                  std::initializer_list<std::uint64_t> seeds) {
+                                  std::initializer_list<std::uint64_t> seeds, double bound = 1e-12) {
   for (std::uint64_t seed : seeds) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
     RemeshOptions options;
     options.partition.proxies = 50;
     options.partition.seed = seed;
-    options.partition.mirror.tolerance = 0.0;  // the twins of the mesh itself, not a mirrored copy
     const RemeshResult r = remeshSurface(mesh, planes, options);
     EXPECT_EQ(r.meshing.pairedVertices, static_cast<int>(r.mesh.number_of_vertices()));
-    EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), planes[0].plane, 50000, 3), 1e-12);
+    EXPECT_LE(symmetryError(toIndexedMesh(r.mesh), planes[0].plane, 50000, 3), bound);
   }
 }
 
-// Suzanne is an exact mirror image (after the repair drops the flap its fanned quads make on the
-// plane) with coplanar triangle pairs, whose equal errors the flood's queue breaks by index, one
-// way on each side; detection's sampled support leaves faces of both halves unsupported. Its
-// twins keep the two floods together: these seeds gave 1.8e-4 ... 1.1e-3 of the diagonal before
-// (seed 7 even with the flap gone, seed 15 with the support shared by mirror faces too).
+// Suzanne is a mirror image vertex for vertex (after the repair drops the flap its fanned quads
+// make on the plane), and its head's halves become one triangulation; its eyes, which pass
+// through the head, keep their own (about 80 % of its faces have twins): every output vertex is
+// paired, and where the eyes' triangles differ the surface is a mirror image to 1e-7.
 TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "suzanne.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
@@ -409,7 +410,7 @@ TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
   const std::vector<SymmetryPlane> planes = topPlane(repaired.mesh);
   ASSERT_EQ(planes.size(), 1u);
   ASSERT_FALSE(planes[0].faceSupport.empty());
-  expectExactMirrorAt50Proxies(repaired.mesh, planes, {1, 4, 5, 7, 15});
+  expectExactMirrorAt50Proxies(repaired.mesh, planes, {1, 4, 5, 7, 15}, 1e-7);
 }
 
 // face.obj's halves share most vertex positions but not their triangles: only about 78 % of its

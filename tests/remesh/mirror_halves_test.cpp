@@ -154,16 +154,19 @@ TEST(MirrorHalves, LeavesWhatIsNotAMirrorImageWithinTheToleranceAlone) {
   const IndexedMesh faceted = test::facetedHalvesTriangulatedApart(shape, 2);
   const Plane plane = test::MirrorSymmetricShape::symmetryPlane();
   const double diagonal = boundingBox(faceted.positions).diagonal();
-  // A vertex on the x > 0 side moved outwards by 1e-3 of the diagonal, then by 1e-5.
+  // A vertex on the x > 0 side moved outwards by 1e-2 of the diagonal, then by 1e-4: beyond the
+  // tolerance (1e-3) when every point must be within it, and within it.
   std::size_t moved = 0;
   for (std::size_t v = 0; v < faceted.numVertices(); ++v)
     if (faceted.positions[v].x() > 0.3) moved = v;
-  for (double offset : {1e-3, 1e-5}) {
+  MirrorHalvesOptions every;
+  every.coverage = 1.0;
+  for (double offset : {1e-2, 1e-4}) {
     IndexedMesh bumped = faceted;
     bumped.positions[moved] += offset * diagonal * bumped.positions[moved].normalized();
-    const MirroredHalves m = mirrorOf(bumped, plane);
-    EXPECT_EQ(m.plane, offset > 1e-4 ? -1 : 0) << offset;
-    EXPECT_EQ(m.components[0], offset > 1e-4 ? 0 : 1) << offset;
+    const MirroredHalves m = mirrorOf(bumped, plane, every);
+    EXPECT_EQ(m.plane, offset > 1e-3 ? -1 : 0) << offset;
+    EXPECT_EQ(m.components[0], offset > 1e-3 ? 0 : 1) << offset;
   }
   // An extra component without an image is kept as it is; the symmetric one is mirrored.
   test::RigidMotion aside;
@@ -196,7 +199,12 @@ TEST(MirrorHalves, LeavesWhatIsNotAMirrorImageWithinTheToleranceAlone) {
   never.tolerance = 0.0;
   EXPECT_EQ(mirrorOf(faceted, plane, never).plane, -1);
   EXPECT_THROW(MirrorHalvesOptions{0.5}.validate(), UsageError);
-  EXPECT_THROW((MirrorHalvesOptions{1e-4, 2.0}.validate()), UsageError);
+  MirrorHalvesOptions bad;
+  bad.coverage = 0.0;
+  EXPECT_THROW(bad.validate(), UsageError);
+  bad = MirrorHalvesOptions{};
+  bad.minArea = 2.0;
+  EXPECT_THROW(bad.validate(), UsageError);
 }
 
 TEST(MirrorHalves, ThePartitionPairsEveryFaceOfTheMirroredMesh) {

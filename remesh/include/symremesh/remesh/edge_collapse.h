@@ -1,11 +1,11 @@
 // The step from partition to mesh: mirror-paired edge collapses of the split input mesh,
 // constrained to the patch structure, that stop at a face budget or at the structure itself.
 // Not in the paper (which triangulates a Dijkstra dual, §3.4); REFERENCE.md §7 states the facts
-// used: quadric error metrics (Garland & Heckbert 1997), the link condition (Dey et al. 1999).
+// used: the link condition (Dey et al. 1999), memoryless placement (Lindstrom & Turk 1998).
 //
-// Every collapse merges the two ends of an edge into one vertex placed where the sum of their
-// quadrics is least (area-weighted face planes, plus planes through border and patch-border edges
-// so lines stay in place). It is done only when the mesh stays a 2-manifold with the input's
+// Every collapse merges the two ends of an edge into one vertex placed and ordered by Lindstrom and
+// Turk's memoryless volume-preserving placement and cost (lindstrom_turk.h; border and patch-border
+// lines keep their place). It is done only when the mesh stays a 2-manifold with the input's
 // topology (link condition; no component shrinks below a tetrahedron or a triangle; no border
 // loop closes), no face degenerates or turns over, and no face comes to intersect a face it did
 // not intersect before (a dynamic box tree of the faces). With mirror maps, a collapse is done
@@ -30,12 +30,11 @@ namespace symremesh {
 
 struct CollapseOptions {
   int targetFaces = 0;           // stop at this many faces or fewer; 0 = at the patch structure
+  bool keepStructure = true;     // respect the patch borders (then, for a budget below the
+                                 // structure, go on without them); false: mesh borders only
   double maxNormalTurn = 60.0;   // degrees: no collapse turns a face's normal further
   double minQuality = 0.05;      // no collapse leaves a face of quality 4√3·area / Σ edge² below
                                  // this (1 = equilateral) unless it was below it already
-  double borderWeight = 4.0;     // weight of the planes through mesh border edges, relative to the
-                                 // surface planes (x edge length², as the faces' area)
-  double lineWeight = 1.0;       // the same for patch borders
   bool checkSelfIntersections = true;
 
   void validate() const;  // throws UsageError

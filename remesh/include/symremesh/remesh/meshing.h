@@ -53,7 +53,10 @@ struct MeshingResult {
   std::vector<std::uint32_t> facePairedPlanes;
 };
 
+// `fitSurface` is the surface the vertex fit approaches (the partition's split mesh when null): the
+// input as given when the partition ran on its midway surface, so that mirror pairs settle where
+// they fit the input best.
 MeshingResult extractMesh(const Partition& partition, const MeshingOptions& options,
-                          const ProgressCallback& progress = {});
+                          const ProgressCallback& progress = {}, const SurfaceMesh* fitSurface = nullptr);
 
 }  // namespace symremesh

@@ -27,6 +27,9 @@ struct MirrorBlendOptions {
                           // symmetry error 6.9e-3 -> 3.4e-3 at RMSD 3.3e-3 -> 3.7e-3)
   double cutoff = 0.1;    // x the bounding-box diagonal: a vertex whose reflection lies farther
                           // from the surface stays (moves fade out from half of it)
+  double exact = 0.0;     // x the diagonal: a vertex whose reflection lies within this of the
+                          // surface is a mirror image already and stays (moves fade in up to
+                          // twice it)
   void validate() const;  // throws UsageError
 };
 

@@ -16,11 +16,14 @@
 namespace symremesh {
 
 struct MirrorHalvesOptions {
-  // A component qualifies when the reflection of each of its vertices and face centroids lies
-  // within this x the bounding-box diagonal of the surface (0 = never mirror). 1e-4 is the
-  // issue's bound on the output's symmetry error: below it the two sides are the same surface for
-  // any simplification, whose own error is 1e-3 … 1e-2 of the diagonal.
-  double tolerance = 1e-4;
+  // A component qualifies when the reflections of its vertices and face centroids lie within this
+  // x the bounding-box diagonal of the surface (0 = never mirror) ... Below 1e-3 the two sides
+  // are the same surface for a simplification, whose own error is 1e-3 … 1e-2 of the diagonal
+  // (halves of one surface triangulated apart differ by their chords: 5e-4 at 20K faces).
+  double tolerance = 1e-3;
+  // ... for at least this fraction of its faces, then of its vertices and face centroids (the
+  // rest, a hair farther, moves onto the reflection too).
+  double coverage = 0.995;
   // A plane is used only when the components that qualify cover at least this fraction of the
   // surface area: the mesh is then a mirror image of itself, and the output can be. Mirroring a
   // few small parts of an asymmetric soup moves its output about without making it symmetric

@@ -1,7 +1,7 @@
 // The partition flattened for the meshing stages: the split mesh as arrays with per-face patches
 // (a patch is one (proxy, transform) pair, paper §3.2), corner adjacency, length-weighted vertex
-// neighbourhoods, the patch and vertex mirror maps of every plane, and the per-component topology
-// the output must keep. Built once in O(n log n); every later stage reads it.
+// neighbourhoods, the patch and vertex mirror maps of every plane (near-exact partners moved onto
+// exact mirror images), and the per-component topology the output must keep. Built once in O(n log n); every later stage reads it.
 #pragma once
 
 #include "symremesh/core/plane.h"
@@ -39,7 +39,8 @@ struct PatchMesh {
   std::vector<int> neighborStart;                  // CSR of vertex neighbours (size V + 1)
   std::vector<int> neighbors;
   std::vector<double> neighborLength;              // length of the edge to each neighbour
-  std::vector<std::vector<int>> vertexMirror;      // per plane, per vertex: the vertex at its mirror image or -1
+  std::vector<std::vector<int>> vertexMirror;      // per plane, per vertex: its mirror partner or -1;
+                                                   // exact in the planes perpendicular to all earlier ones
   std::vector<int> vertexComponent;                // connected component of each vertex
   std::vector<int> componentEuler;                 // V - E + F of each component
   std::vector<int> componentBorderEdges;           // border edges of each component
@@ -55,12 +56,15 @@ struct PatchMesh {
   Vec3 reflect(int plane, const Vec3& p) const { return planes[plane].reflectPoint(p); }
 };
 
-// The vertex at the mirror image of every vertex in `plane` within `tolerance` (itself on the
-// plane), or -1; by hashing quantised positions, O(n).
+// The mirror partner of every vertex in `plane`, or -1: pairs (a vertex on the plane is its own
+// partner) whose reflection lies within `tolerance`, one partner each, the closest pairs first;
+// by hashing quantised positions.
 std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane& plane, double tolerance);
 
-// Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex.
-constexpr double kMirrorVertexTolerance = 1e-7;
+// Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex (its
+// mirror partner, made exact by buildPatchMesh): a detected plane lies within about 1e-6 of the
+// diagonal of an exact one, and exactly mirrored meshes pair within 1e-5 (spot) ... 1e-4 (face.obj).
+constexpr double kMirrorVertexTolerance = 1e-4;
 
 // Relative tolerance (of the diagonal) under which two mirror patches are taken as mirror images,
 // the input symmetric there: the plane of one (through its area centroid) passes this close to the

@@ -46,6 +46,8 @@ struct MirrorSummary {
   std::vector<double> twinned;  // per plane: the fraction of the area whose faces had twins
   int totalComponents = 0;
   std::string rejected;  // why no plane was used though some components qualified
+  double tolerance = 0.0;  // the options used (MirrorHalvesOptions)
+  double coverage = 0.0;
 };
 
 struct PartitionResult {
