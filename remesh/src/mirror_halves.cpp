@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -130,6 +132,254 @@ std::vector<int> sidesOf(const IndexedMesh& in, const SplitMesh& split,
   return side;
 }
 
+// What of a self-image component its kept side cannot stand for, and how the rest is stitched to
+// it. Where the two sides are not each other's image (a gash or a hole on one side, a part that
+// reaches farther than the tolerance), a blob of the kept side is kept as it is (not mirrored) and
+// the replaced side keeps its own faces under the blob's image; between the reflected part's hole
+// and the replaced side's kept faces (two rings apart by construction) a strip of triangles zips
+// the two loops. Blobs that reach the plane, or whose loops are not single, make the plan fail.
+// A chain of vertices along a boundary: a closed loop, or an open path between mesh borders.
+struct Chain {
+  std::vector<int> vertices;
+  bool closed = true;
+};
+
+enum FaceRole : char {
+  kDefault = 0,       // as the component's keep says
+  kKeptAlone = 1,     // kept side, kept but not mirrored
+  kReplacedKept = 2,  // replaced side, kept as it is
+};
+struct PartialPlan {
+  bool ok = true;
+  std::vector<char> role;  // per face of the mesh (kDefault outside the component; empty: none)
+  // Per blob: the loop of kept-side vertices around it (to be reflected), in the direction of the
+  // reflected part's border, and the loop of replaced-side vertices around the kept faces, in
+  // the direction of their border.
+  std::vector<Chain> outer, inner;
+  std::vector<int> strip;  // per blob: a face of the input the strip stands for
+  int blobs = 0;
+};
+
+constexpr int kInnerRings = 1;  // rings around the faces without an image taken along
+constexpr int kGapRings = 2;    // rings between the replaced side's kept faces and the reflection
+// A reflected centroid beyond the other side's border by more than this x the tolerance has no
+// image there (it lies over a hole).
+constexpr double kBeyondBorder = 0.2;
+
+// Chains directed half-edges (u -> v, at most one out of and one into each vertex) into closed
+// loops and open paths (from a vertex nothing enters to one nothing leaves, as where a blob meets
+// a mesh border); false when they branch.
+bool chainHalfedges(const std::vector<std::pair<int, int>>& halfedges, std::vector<Chain>& chains) {
+  std::unordered_map<int, int> next, previous;
+  for (const auto& [u, v] : halfedges)
+    if (!next.emplace(u, v).second || !previous.emplace(v, u).second) return false;
+  std::unordered_map<int, char> used;
+  auto walk = [&](int start, bool closed) {
+    Chain chain;
+    chain.closed = closed;
+    for (int v = start;;) {
+      used[v] = 1;
+      chain.vertices.push_back(v);
+      const auto it = next.find(v);
+      if (it == next.end() || it->second == start) break;
+      v = it->second;
+    }
+    chains.push_back(std::move(chain));
+  };
+  for (const auto& [u, v] : halfedges)
+    if (!previous.count(u) && !used.count(u)) walk(u, false);
+  for (const auto& [u, v] : halfedges)
+    if (!used.count(u)) walk(u, true);
+  return true;
+}
+
+PartialPlan planUnpaired(const IndexedMesh& in, const std::vector<int>& faces, const std::vector<int>& side,
+                         int keptSide, const Plane& plane, double tolerance) {
+  PartialPlan plan;
+  plan.role.assign(in.triangles.size(), kDefault);
+  auto faceSide = [&](int f) {
+    int s = 0;
+    for (int v : in.triangles[f]) s = side[v] != 0 ? side[v] : s;
+    return s;
+  };
+  std::vector<int> kept, replaced;
+  for (int f : faces) {
+    const int s = faceSide(f);
+    if (s == keptSide) kept.push_back(f);
+    else if (s == -keptSide) replaced.push_back(f);
+  }
+  if (kept.empty() || replaced.empty()) return plan;
+  const IndexedMesh keptMesh = subMesh(in, kept), replacedMesh = subMesh(in, replaced);
+  const TriangleTree keptTree(keptMesh), replacedTree(replacedMesh);
+  auto centroid = [&](int f) {
+    const auto& t = in.triangles[f];
+    return Vec3((in.positions[t[0]] + in.positions[t[1]] + in.positions[t[2]]) / 3.0);
+  };
+  const double limit2 = tolerance * tolerance;
+  // Phase 1: the component's edges.
+  std::unordered_map<std::uint64_t, std::vector<int>> edgeFaces;
+  auto key = [](int a, int b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+  };
+  for (int f : faces) {
+    const auto& t = in.triangles[f];
+    for (int k = 0; k < 3; ++k) edgeFaces[key(t[k], t[(k + 1) % 3])].push_back(f);
+  }
+  auto across = [&](int f, int a, int b) {
+    for (int g : edgeFaces[key(a, b)])
+      if (g != f) return g;
+    return -1;
+  };
+  // Phase 2: seeds: kept faces without an image (the reflected centroid farther than the
+  // tolerance from the other side, or beyond its border: in a hole of it), and the kept faces
+  // nearest to the image of a replaced face without one.
+  auto imageless = [&](const TriangleTree::Closest& c, const std::vector<int>& sideFaces) {
+    if (c.triangle < 0) return true;
+    if (c.squaredDistance > limit2) return true;
+    if (c.squaredDistance <= kBeyondBorder * kBeyondBorder * limit2) return false;
+    const int f = sideFaces[c.triangle];
+    const auto& t = in.triangles[f];
+    for (int k = 0; k < 3; ++k)
+      if (c.barycentric[k] <= 0.0 && across(f, t[(k + 1) % 3], t[(k + 2) % 3]) < 0) return true;
+    return false;
+  };
+  std::vector<char> seed(in.triangles.size(), 0);
+  std::vector<int> nearestKept(in.triangles.size(), -1);
+  for (int f : kept)
+    if (imageless(replacedTree.closest(plane.reflectPoint(centroid(f))), replaced)) seed[f] = 1;
+  for (int g : replaced) {
+    const TriangleTree::Closest c = keptTree.closest(plane.reflectPoint(centroid(g)));
+    nearestKept[g] = c.triangle >= 0 ? kept[c.triangle] : -1;
+    if (nearestKept[g] >= 0 && imageless(c, kept)) seed[nearestKept[g]] = 1;
+  }
+  if (std::find(seed.begin(), seed.end(), 1) == seed.end()) return plan;
+
+  // Phase 3: the blobs: the seeds grown by kInnerRings, then by kGapRings (rings of faces sharing
+  // a vertex); the replaced faces under the inner part stay too.
+  std::unordered_map<int, std::vector<int>> keptAround;
+  for (int f : kept)
+    for (int v : in.triangles[f]) keptAround[v].push_back(f);
+  auto dilate = [&](std::vector<char> mark, int rings) {
+    for (int r = 0; r < rings; ++r) {
+      std::vector<char> grown = mark;
+      for (int f : kept)
+        if (mark[f])
+          for (int v : in.triangles[f])
+            for (int g : keptAround[v]) grown[g] = 1;
+      mark.swap(grown);
+    }
+    return mark;
+  };
+  const std::vector<char> inner = dilate(seed, kInnerRings);
+  const std::vector<char> alone = dilate(inner, kGapRings);
+  std::vector<int> blobOf(in.triangles.size(), -1);
+  int blobs = 0;
+  for (int f : kept) {
+    if (!alone[f] || blobOf[f] >= 0) continue;
+    std::vector<int> stack{f};
+    blobOf[f] = blobs;
+    while (!stack.empty()) {
+      const int g = stack.back();
+      stack.pop_back();
+      const auto& t = in.triangles[g];
+      for (int k = 0; k < 3; ++k) {
+        const int h = across(g, t[k], t[(k + 1) % 3]);
+        if (h >= 0 && alone[h] && faceSide(h) == keptSide && blobOf[h] < 0) blobOf[h] = blobs, stack.push_back(h);
+      }
+    }
+    ++blobs;
+  }
+
+  // Phase 4: per blob, its faces, the replaced faces it keeps, and its two loops (a mesh border
+  // inside them, a hole, is no part of them); a blob that reaches the plane, or whose loops are not
+  // single closed ones (it reaches the mesh's outer border), is mirrored after all.
+  std::vector<std::vector<int>> keptOf(blobs), replacedOf(blobs);
+  for (int f : kept)
+    if (blobOf[f] >= 0) keptOf[blobOf[f]].push_back(f);
+  for (int g : replaced)
+    if (nearestKept[g] >= 0 && inner[nearestKept[g]] && blobOf[nearestKept[g]] >= 0)
+      replacedOf[blobOf[nearestKept[g]]].push_back(g);
+  std::vector<char> mark(in.triangles.size(), 0);
+  for (int b = 0; b < blobs; ++b) {
+    auto touches = [&](const std::vector<int>& fs) {
+      for (int f : fs)
+        for (int v : in.triangles[f])
+          if (side[v] == 0) return true;
+      return false;
+    };
+    if (replacedOf[b].empty() || touches(keptOf[b]) || touches(replacedOf[b])) continue;
+    for (int f : keptOf[b]) mark[f] = 1;
+    for (int g : replacedOf[b]) mark[g] = 2;
+    // Outer: the paired kept faces' half-edges facing the blob (reflected, a border of the
+    // reflection running the same way); inner: the kept replaced faces' half-edges facing a
+    // dropped one, reversed (their border).
+    std::vector<std::pair<int, int>> outerEdges, innerEdges;
+    for (int f : keptOf[b]) {
+      const auto& t = in.triangles[f];
+      for (int k = 0; k < 3; ++k) {
+        const int g = across(f, t[k], t[(k + 1) % 3]);
+        if (g >= 0 && mark[g] != 1) outerEdges.emplace_back(t[(k + 1) % 3], t[k]);
+      }
+    }
+    for (int g : replacedOf[b]) {
+      const auto& t = in.triangles[g];
+      for (int k = 0; k < 3; ++k) {
+        const int h = across(g, t[k], t[(k + 1) % 3]);
+        if (h >= 0 && mark[h] != 2) innerEdges.emplace_back(t[(k + 1) % 3], t[k]);
+      }
+    }
+    for (int f : keptOf[b]) mark[f] = 0;
+    for (int g : replacedOf[b]) mark[g] = 0;
+    std::vector<Chain> outer, innerChain;
+    if (!chainHalfedges(outerEdges, outer) || !chainHalfedges(innerEdges, innerChain) || outer.size() != 1 ||
+        innerChain.size() != 1 || !outer[0].closed || !innerChain[0].closed)
+      continue;
+    for (int f : keptOf[b]) plan.role[f] = kKeptAlone;
+    for (int g : replacedOf[b]) plan.role[g] = kReplacedKept;
+    plan.outer.push_back(std::move(outer[0]));
+    plan.inner.push_back(std::move(innerChain[0]));
+    plan.strip.push_back(keptOf[b].front());
+  }
+  plan.blobs = static_cast<int>(plan.outer.size());
+  return plan;
+}
+
+// Triangles zipping chain `outer` (vertex ids of the result, running the way its border runs) to
+// chain `inner` beside it (running the way its own border runs, so the other way round): each
+// step advances the chain whose next vertex makes the shorter new edge. Closed chains start at
+// the closest pair; an open one runs from its first vertex, matched with the inner one's last.
+void zipChains(const std::vector<Vec3>& x, const Chain& outerChain, const Chain& innerChain,
+               std::vector<std::array<int, 3>>& out) {
+  const std::vector<int>& outer = outerChain.vertices;
+  const std::vector<int>& inner = innerChain.vertices;
+  const int n = static_cast<int>(outer.size()), m = static_cast<int>(inner.size());
+  const bool closed = outerChain.closed;
+  int start = m - 1;
+  if (closed) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < m; ++j) {
+      const double d = (x[outer[0]] - x[inner[j]]).squaredNorm();
+      if (d < best) best = d, start = j;
+    }
+  }
+  auto a = [&](int i) { return outer[i % n]; };
+  auto b = [&](int j) { return inner[((start - j) % m + m) % m]; };  // inner walked backwards
+  const int steps = closed ? n : n - 1, backSteps = closed ? m : m - 1;
+  int i = 0, j = 0;
+  while (i < steps || j < backSteps) {
+    const bool stepOuter =
+        j >= backSteps ||
+        (i < steps && (x[a(i + 1)] - x[b(j)]).squaredNorm() <= (x[a(i)] - x[b(j + 1)]).squaredNorm());
+    if (stepOuter) {
+      out.push_back({a(i), a(i + 1), b(j)});
+      ++i;
+    } else {
+      out.push_back({b(j + 1), b(j), a(i)});
+      ++j;
+    }
+  }
+}
+
 // The mesh with the components marked in `keep` mirrored: keep[c] = +1 / -1 for a component that
 // is its own image (the side kept), 2 for the kept one of a pair, -2 for the one it replaces, 0
 // for a component left alone. `stands` gets, per face of the result, the component of the input it
@@ -142,7 +392,8 @@ struct Rebuilt {
 
 Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector<int>& component,
                 const std::vector<int>& keep, const std::vector<int>& image,
-                const std::vector<int>& side, const std::vector<Plane>& planes, int planeIndex) {
+                const std::vector<int>& side, const std::vector<Plane>& planes, int planeIndex,
+                const std::vector<PartialPlan>& partial) {
   const Plane& plane = planes[planeIndex];
   const std::size_t nv = in.positions.size(), nf = in.triangles.size();
   auto faceSide = [&](std::size_t f) {
@@ -171,14 +422,18 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
     const auto& t = in.triangles[f];
     // A face in the plane (a fold touching it) is dropped with the replaced side: the kept
     // side's faces along it meet their reflections there.
-    if (keep[c] == -2 || (selfImage(c) && (faceSide(f) == -keep[c] || faceSide(f) == 0))) continue;
+    const char role = selfImage(c) && partial[c].ok ? partial[c].role[f] : static_cast<char>(kDefault);
+    if (role != kReplacedKept &&
+        (keep[c] == -2 || (selfImage(c) && (faceSide(f) == -keep[c] || faceSide(f) == 0))))
+      continue;
     const bool moved = keep[c] != 0;
+    const bool mirrored = moved && role == kDefault;
     out.mesh.triangles.push_back(
         {keepVertex(t[0], moved), keepVertex(t[1], moved), keepVertex(t[2], moved)});
     out.originalFace.push_back(split.originalFace[f]);
     out.stands.push_back(c);
-    out.mirroredFace.push_back(moved);
-    if (moved) source.push_back(f);
+    out.mirroredFace.push_back(mirrored);
+    if (mirrored) source.push_back(f);
   }
   // ... then every kept face of a mirrored component is added reflected and reversed.
   auto reflectVertex = [&](int v, bool self) {
@@ -202,6 +457,24 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
     out.originalFace.push_back(split.originalFace[f]);
     out.stands.push_back(self ? c : image[c]);
     out.mirroredFace.push_back(1);
+  }
+  // ... and the strips between the reflected parts and the replaced side's kept faces.
+  for (std::size_t c = 0; c < partial.size(); ++c) {
+    if (!selfImage(static_cast<int>(c)) || !partial[c].ok) continue;
+    const PartialPlan& plan = partial[c];
+    for (int b = 0; b < plan.blobs; ++b) {
+      Chain outer = plan.outer[b], inner = plan.inner[b];
+      for (int& v : outer.vertices) v = reflectVertex(v, true);
+      for (int& v : inner.vertices) v = kept[v];
+      std::vector<std::array<int, 3>> strip;
+      zipChains(out.mesh.positions, outer, inner, strip);
+      for (const auto& t : strip) {
+        out.mesh.triangles.push_back(t);
+        out.originalFace.push_back(split.originalFace[plan.strip[b]]);
+        out.stands.push_back(static_cast<int>(c));
+        out.mirroredFace.push_back(0);
+      }
+    }
   }
   return out;
 }
@@ -311,6 +584,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
 
   std::vector<std::vector<int>> image(planes.size(), std::vector<int>(count, -1));
   std::vector<std::vector<int>> keepOf(planes.size());
+  std::vector<std::vector<PartialPlan>> partialOf(planes.size());
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const Plane& plane = planes[k];
     std::vector<int>& im = image[k];
@@ -373,6 +647,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
       negative[component[f]] += s < 0;
     }
     std::vector<int> keep(count, 0);
+    std::vector<PartialPlan> partial(count);
     for (int c = 0; c < count; ++c) {
       if (im[c] < 0 || keep[c] != 0) continue;
       const int o = im[c];
@@ -389,12 +664,19 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
     // Phase 6: a component whose mirrored faces do not have the topology it had (touching the
     // plane at a vertex, say, or a handle on one side only) keeps its other side instead, and if
     // that fails too, is left alone; until every mirrored one has its topology.
+    // The parts of a self-image component without an image stay as they are, zipped in.
+    auto planPartial = [&](int c) {
+      partial[c] = keep[c] == 1 || keep[c] == -1
+                       ? planUnpaired(in, facesOf[c], side, keep[c], plane, limit)
+                       : PartialPlan{};
+    };
+    for (int c = 0; c < count; ++c) planPartial(c);
     std::vector<char> flipped(count, 0);
     for (int round = 0; round < 6; ++round) {
-      const Rebuilt r = rebuild(in, split, component, keep, im, side, planes, static_cast<int>(k));
+      const Rebuilt r = rebuild(in, split, component, keep, im, side, planes, static_cast<int>(k), partial);
       std::vector<std::vector<int>> standing(count);
       for (std::size_t f = 0; f < r.stands.size(); ++f)
-        if (r.mirroredFace[f]) standing[r.stands[f]].push_back(static_cast<int>(f));
+        standing[r.stands[f]].push_back(static_cast<int>(f));
       bool changed = false;
       for (int c = 0; c < count; ++c) {
         if (keep[c] == 0) continue;
@@ -406,6 +688,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
         if ((keep[c] == 1 || keep[c] == -1) && !flipped[c]) {
           flipped[c] = 1;
           keep[c] = -keep[c];
+          planPartial(c);
           continue;
         }
         if (keep[c] == 2 || keep[c] == -2) keep[im[c]] = 0;
@@ -419,6 +702,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
         result.area[k] += area[c] / totalArea;
       }
     keepOf[k] = std::move(keep);
+    partialOf[k] = std::move(partial);
   }
 
   // Phase 7: the plane with the most area that qualifies; its mesh, checked as a whole.
@@ -432,7 +716,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
     return result;
   }
   Rebuilt r = rebuild(in, split, component, keepOf[best], image[best],
-                      sidesOf(in, split, planes, best, diagonal), planes, best);
+                      sidesOf(in, split, planes, best, diagonal), planes, best, partialOf[best]);
   SurfaceMesh mesh;
   try {
     mesh = toSurfaceMesh(r.mesh);

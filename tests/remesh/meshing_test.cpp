@@ -508,3 +508,51 @@ TEST(RemeshSurface, PlainModeOnARealMesh) {
 
 }  // namespace
 }  // namespace symremesh::test
+
+namespace symremesh::test {
+namespace {
+
+// Partial symmetry: halves of one shape triangulated apart, with a dent on the x > 0 side only (a
+// gash, the paper's Figure 5). Made symmetric (--symmetry 1), the halves become one triangulation
+// but the dent and the undented patch across from it keep their own faces, zipped in: the output
+// keeps the dent (no input point farther than a third of its depth), and outside it the vertices
+// are exact mirror pairs.
+TEST(RemeshSurface, AOneSidedDentStaysWhileTheRestIsMirrored) {
+  const int levels = underSanitizer() ? 4 : 5;
+  const MirrorSymmetricShape shape(3);
+  IndexedMesh input = jitteredHalfTessellated(shape, levels, 0.3, 3);
+  const double diagonal = boundingBox(input.positions).diagonal();
+  // The dent: vertices within 10 % of the diagonal of a point on the x > 0 side, pushed inwards by
+  // up to 8 % of the diagonal (beyond the reach of the move towards the midway surface).
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : input.positions)
+    if (p.x() > centre.x()) centre = p;
+  centre = 0.5 * centre + 0.5 * Vec3(centre.x(), 0.0, 0.0);
+  Vec3 nearest = input.positions.front();
+  for (const Vec3& p : input.positions)
+    if ((p - centre).norm() < (nearest - centre).norm()) nearest = p;
+  centre = nearest;
+  const double radius = 0.1 * diagonal, depth = 0.08 * diagonal;
+  for (Vec3& p : input.positions) {
+    const double r = (p - centre).norm();
+    if (r < radius) p -= depth * (1.0 - r / radius) * (1.0 - r / radius) * p.normalized();
+  }
+  SymmetryPlane plane;
+  plane.plane = MirrorSymmetricShape::symmetryPlane();
+  RemeshOptions options;
+  options.partition.proxies = 50;
+  options.partition.iterations = underSanitizer() ? 5 : 20;
+  options.symmetry.mode = SymmetryOptions::Mode::kAmount;
+  options.symmetry.amount = 1.0;
+  const RemeshResult r = remeshSurface(toSurfaceMesh(input), {plane}, options);
+  expectValidOutput(input, r.mesh);
+  EXPECT_EQ(r.partition.mirror.plane, 0);
+  const IndexedMesh output = toIndexedMesh(r.mesh);
+  const EvaluateResult e = evaluate(input, output, {plane.plane}, fastEvaluation());
+  EXPECT_LT(e.hausdorff * diagonal, depth / 3.0);
+  EXPECT_GT(r.meshing.pairedVertices, static_cast<int>(0.8 * output.numVertices()));
+  EXPECT_LT(r.meshing.pairedVertices, static_cast<int>(output.numVertices()));
+}
+
+}  // namespace
+}  // namespace symremesh::test
