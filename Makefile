@@ -21,7 +21,7 @@ build: configure
 demo: build
 	@mkdir -p out/demo
 	$(SYMREMESH) generate mask -o out/demo/mask.ply --force
-	$(SYMREMESH) run out/demo/mask.ply -o out/demo/result.ply --proxies 50 --max-planes 1 \
+	$(SYMREMESH) run out/demo/mask.ply -o out/demo/result.ply --faces 1000 \
 	    --planes-out out/demo/planes.json --report out/demo/report.json \
 	    --proxy-map out/demo/proxies.ply --force
 	@echo "demo: wrote out/demo/result.ply, out/demo/planes.json, out/demo/report.json"
