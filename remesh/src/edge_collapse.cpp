@@ -33,6 +33,7 @@ namespace {
 constexpr int kMaxPlanes = 3;                 // mirror planes used together (a group of 8)
 constexpr int kGroup = 1 << kMaxPlanes;
 constexpr int kMaxPasses = 8;                 // heap rebuilds per phase without the budget met
+constexpr int kRelaxations = 2;               // looser checks tried when the budget is not met
 constexpr double kOnPlaneTolerance = 1e-12;   // x diagonal: a fixed vertex lies on a plane
 const double kQualityScale = 4.0 * std::sqrt(3.0);
 
@@ -137,6 +138,8 @@ class Collapser {
   int faces_ = 0;
   double diagonal_ = 1.0;
   double cosMaxTurn_ = 0.5;
+  double minQuality_ = 0.05;
+  bool movingIntersections_ = false;  // a face may come to meet one its region already met
   BoxTree tree_;
   std::priority_queue<HeapEntry> heap_;
   CollapseReport report_;
@@ -208,6 +211,7 @@ Collapser::Collapser(const IndexedMesh& mesh, const CollapseConstraints& constra
   diagonal_ = std::max(boundingBox(pos_).diagonal(), 1e-300);
   keepStructure_ = options_.keepStructure;
   cosMaxTurn_ = std::cos(options_.maxNormalTurn * M_PI / 180.0);
+  minQuality_ = options_.minQuality;
 
   buildAdjacency();
   buildComponents();
@@ -641,7 +645,7 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
     const auto& t = tri_[f];
     const FaceShape now = shapeOf(pos_[t[0]], pos_[t[1]], pos_[t[2]]);
     if (now.quality <= 0.0) return refuse(report_.refusedGeometry);
-    if (now.quality < options_.minQuality && now.quality < before[i].quality)
+    if (now.quality < minQuality_ && now.quality < before[i].quality)
       return refuse(report_.refusedGeometry);
     if (before[i].quality > 0.0 && now.normal.dot(before[i].normal) < cosMaxTurn_)
       return refuse(report_.refusedGeometry);
@@ -673,10 +677,17 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
       const std::array<Vec3, 3> pg = corners(g);
       const Box3 box = boxOf(pg[0], pg[1], pg[2]);
       if (!box.overlaps(all)) return;
+      // Whether g met a face of the region before (an intersection that may move along it).
+      auto metBefore = [&] {
+        for (std::size_t i = 0; i < affected.size(); ++i)
+          if (trianglesIntersect(beforeCorners[i], beforeTri[i], pg, tri_[g])) return true;
+        return false;
+      };
       for (std::size_t k = 0; k < alive.size() && !bad; ++k) {
         const int i = alive[k];
         if (box.overlaps(boxes[k]) && trianglesIntersect(now[k], tri_[affected[i]], pg, tri_[g]) &&
-            !trianglesIntersect(beforeCorners[i], beforeTri[i], pg, tri_[g]))
+            !trianglesIntersect(beforeCorners[i], beforeTri[i], pg, tri_[g]) &&
+            !(movingIntersections_ && metBefore()))
           bad = true;
       }
     });
@@ -749,6 +760,7 @@ CollapseResult Collapser::run() {
   auto done = [&] { return target > 0 && faces_ <= target; };
   int passes = 0;
   int applied = 0;
+  int relaxations = 0;
   rebuildHeap();
   while (!done()) {
     if (heap_.empty()) {
@@ -768,6 +780,19 @@ CollapseResult Collapser::run() {
         continue;
       }
       if (keepStructure_) report_.structureFaces = faces_;
+      // Still above the budget: the same checks, looser (a face may turn up to 90 and then 120
+      // degrees, keep a fifth and then a fiftieth of the quality; an intersection the input has
+      // may move along the faces around it), before giving up.
+      if (target > 0 && relaxations < kRelaxations) {
+        ++relaxations;
+        cosMaxTurn_ = std::cos((options_.maxNormalTurn + 30.0 * relaxations) * M_PI / 180.0);
+        minQuality_ = options_.minQuality * std::pow(0.2, relaxations);
+        movingIntersections_ = true;
+        passes = 0;
+        applied = 0;
+        rebuildHeap();
+        continue;
+      }
       break;
     }
     const HeapEntry e = heap_.top();

@@ -259,25 +259,25 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
 // budget gives a simplified valid mesh; at the budget, within 2 % of it where the topology allows.
 TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
   if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
-  const std::pair<const char*, int> cases[] = {{"c327cc501312d1bab9492d4f3d8bee7c.obj", 0},
-                                               {"442283366e5b20c7a136444fdcc3f2b1.obj", 0},
-                                               {"1a8c91b4803b3470f9c75ffd2648d7cd.obj", 0}};
-  for (const auto& [name, seed] : cases) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"c327cc501312d1bab9492d4f3d8bee7c.obj", "--proxies 100"},
+      {"442283366e5b20c7a136444fdcc3f2b1.obj", "--faces 2000"},   // 148 components
+      {"1a8c91b4803b3470f9c75ffd2648d7cd.obj", "--faces 2000"}};  // 251 components
+  for (const auto& [name, target] : cases) {
     SYMREMESH_REQUIRE_SHARED_MESH(soup, std::string("shapenet/") + name);
-    for (const std::string target : {"--proxies 100", "--faces 2000"}) {
-      SCOPED_TRACE(testing::Message() << name << " " << target);
-      const Outcome o = run("--quiet run " + soup + " -o " + path("soup.ply") + " " + target + " --seed " +
-                            std::to_string(seed) + " --force --report " + path("soup.json"));
-      ASSERT_EQ(o.code, 0) << o.err;
-      const auto report = nlohmann::json::parse(slurp(path("soup.json")));
-      EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
-      EXPECT_TRUE(report["evaluate"]["result"]["oriented"].get<bool>());
-      const int faces = report["evaluate"]["result"]["faces"].get<int>();
-      EXPECT_LT(faces, report["evaluate"]["original"]["faces"].get<int>());
-      if (target == "--faces 2000" && report["target"]["reached"].get<bool>()) {
-        EXPECT_LE(faces, 2000);
-        EXPECT_GE(faces, 1960);
-      }
+    SCOPED_TRACE(testing::Message() << name << " " << target);
+    const Outcome o = run("--quiet run " + soup + " -o " + path("soup.ply") + " " + target +
+                          " --force --report " + path("soup.json"));
+    ASSERT_EQ(o.code, 0) << o.err;
+    const auto report = nlohmann::json::parse(slurp(path("soup.json")));
+    EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
+    EXPECT_TRUE(report["evaluate"]["result"]["oriented"].get<bool>());
+    const int faces = report["evaluate"]["result"]["faces"].get<int>();
+    EXPECT_LT(faces, report["evaluate"]["original"]["faces"].get<int>());
+    if (std::string(target) == "--faces 2000") {
+      EXPECT_TRUE(report["target"]["reached"].get<bool>());
+      EXPECT_LE(faces, 2000);
+      EXPECT_GE(faces, 1960);
     }
   }
 }

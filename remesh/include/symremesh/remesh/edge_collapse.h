@@ -17,7 +17,10 @@
 // line or into a corner, and a corner (three or more lines meet, or fixed by the caller: the
 // partition's anchors and secondary points) never moves: with no budget the collapses stop at one
 // vertex per corner where nothing blocks them, the paper's triangulation of anchors and secondary
-// points. A budget below that goes on without the patch borders (mesh borders stay).
+// points. A budget below that goes on without the patch borders (mesh borders stay); one still
+// not met goes on with looser checks (turns up to 90, then 120 degrees, a fifth, then a 25th of
+// the quality, and an intersection the input has may move to the faces around it) before the
+// result says the budget is below what the input allows.
 #pragma once
 
 #include "symremesh/core/plane.h"
