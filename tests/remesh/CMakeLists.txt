@@ -22,4 +22,5 @@ symremesh_add_test(remesh_meshing_tests
     meshing_test.cpp
     vertex_fit_test.cpp
     face_intersections_test.cpp
+    edge_collapse_test.cpp
   LIBS symremesh_remesh symremesh_pipeline)
