@@ -55,7 +55,7 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   CLI::Option* faces = cmd->add_option("--faces", o.targetFaces, "face budget: the output has this many faces (within 2 %) where the topology allows")
       ->check(CLI::Range(4, 100000000));
   CLI::Option* error = cmd->add_option("--error", o.targetError,
-                                       "target RMSD as a fraction of the bbox diagonal (0.01 = 1 %): the proxy count is searched")
+                                       "target RMSD as a fraction of the bbox diagonal (0.01 = 1 %): a first budget of 1,000 faces and one correction")
       ->check(CLI::Range(1e-7, 0.5));
   faces->excludes(proxies)->excludes(error);
   error->excludes(proxies);

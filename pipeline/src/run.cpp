@@ -22,6 +22,9 @@ namespace {
 
 // Faces of the budget per proxy of its partition.
 constexpr int kFacesPerProxy = 16;
+// An error target's first budget, and the margin of its one correction.
+constexpr int kFirstErrorBudget = 1000;
+constexpr double kErrorMargin = 1.05;
 
 using Clock = std::chrono::steady_clock;
 
@@ -94,73 +97,65 @@ RemeshResult remeshToFaces(const SurfaceMesh& mesh, const std::vector<SymmetryPl
   return r;
 }
 
-// Runs remesh once per candidate proxy count until the error target is met (or the step budget
-// is spent) and returns the best run. Errors shrink roughly in proportion to the proxy count, so
-// each step rescales K by the ratio of reached to target value, within the bracket of counts
-// already known to be too coarse / fine enough.
+// An error target: one partition; the collapses to a first budget, then at most one correction
+// of the budget from the RMSD reached (an approximation's error falls about as 1 / faces), on the
+// same partition. The fewer faces of the two that meet the target win.
+RemeshResult remeshToError(const SurfaceMesh& mesh, const IndexedMesh& input,
+                           const std::vector<SymmetryPlane>& planes, const RunOptions& o,
+                           const ProgressCallback& progress, const std::function<void(const std::string&)>& say,
+                           nlohmann::json& record) {
+  EvaluateOptions quick = o.evaluation;
+  quick.samples = std::min(quick.samples, 20000);
+  quick.selfIntersections = false;
+  const std::vector<Plane> plain = plainPlanes(planes);
+  const int inputFaces = static_cast<int>(mesh.number_of_faces());
+  int faces = std::min(inputFaces, kFirstErrorBudget);
+  RemeshOptions ro = o.remeshOptions;
+  ro.partition.proxies = proxiesForFaces(faces, inputFaces);
+  ro.meshing.targetFaces = faces;
+  RemeshResult r = remeshSurface(mesh, planes, ro, progress);
+  double rmsd = evaluate(input, toIndexedMesh(r.mesh), plain, quick).rmsd;
+  nlohmann::json steps = nlohmann::json::array({{{"faces", r.mesh.number_of_faces()}, {"rmsd", rmsd}}});
+  say("error target: " + std::to_string(r.mesh.number_of_faces()) + " faces -> RMSD " + std::to_string(rmsd));
+  const int corrected = std::clamp(static_cast<int>(std::ceil(faces * rmsd / o.targetError * kErrorMargin)), 4, inputFaces);
+  if (corrected != faces && (rmsd > o.targetError || corrected < faces)) {
+    // The same partition, another budget: only the meshing runs again.
+    MeshingOptions meshing = ro.meshing;
+    meshing.targetFaces = corrected;
+    const bool paired = r.symmetry.amount > 0.0 && r.partition.mirror.plane >= 0;
+    MeshingResult again = extractMesh(r.partition.partition, meshing, progress, paired ? &mesh : nullptr);
+    const double again_rmsd = evaluate(input, toIndexedMesh(again.mesh), plain, quick).rmsd;
+    steps.push_back({{"faces", again.mesh.number_of_faces()}, {"rmsd", again_rmsd}});
+    say("error target: " + std::to_string(again.mesh.number_of_faces()) + " faces -> RMSD " +
+        std::to_string(again_rmsd));
+    const bool firstMeets = rmsd <= o.targetError, againMeets = again_rmsd <= o.targetError;
+    if (againMeets || !firstMeets) {
+      r.mesh = std::move(again.mesh);
+      r.timings.insert(r.timings.end(), again.report.timings.begin(), again.report.timings.end());
+      r.meshing = std::move(again.report);
+      r.faceProxy = std::move(again.faceProxy);
+      r.facePairedPlanes = std::move(again.facePairedPlanes);
+      rmsd = again_rmsd;
+      faces = corrected;
+    }
+  }
+  record = {{"kind", "error"},
+            {"requested", o.targetError},
+            {"proxies", ro.partition.proxies},
+            {"faces", static_cast<int>(r.mesh.number_of_faces())},
+            {"rmsd", rmsd},
+            {"reached", rmsd <= o.targetError},
+            {"steps", steps}};
+  return r;
+}
+
 RemeshResult remeshToTarget(const SurfaceMesh& mesh, const IndexedMesh& input,
                             const std::vector<SymmetryPlane>& planes, const RunOptions& o,
                             const ProgressCallback& progress, const std::function<void(const std::string&)>& say,
                             nlohmann::json& record) {
-  RemeshOptions ro = o.remeshOptions;
-  if (o.target == TargetKind::kProxies) return remeshSurface(mesh, planes, ro, progress);
   if (o.target == TargetKind::kFaces) return remeshToFaces(mesh, planes, o, progress, record);
-  const int maxK = std::max(1, static_cast<int>(mesh.number_of_faces()));
-  const bool faces = false;
-  EvaluateOptions quick = o.evaluation;
-  quick.samples = std::min(quick.samples, 20000);
-  quick.selfIntersections = false;
-  std::vector<Plane> plain;
-  for (const auto& p : planes) plain.push_back(p.plane);
-  auto measure = [&](const RemeshResult& r) {
-    const IndexedMesh out = toIndexedMesh(r.mesh);
-    return evaluate(input, out, plain, quick).rmsd;
-  };
-  int k = std::clamp(ro.partition.proxies, 4, maxK);
-  int below = 0, above = maxK + 1;  // faces: K with too few faces / too many; error: K too coarse / fine enough
-  RemeshResult best;
-  double bestGap = std::numeric_limits<double>::infinity();
-  int bestK = k;
-  nlohmann::json steps = nlohmann::json::array();
-  for (int step = 0; step < o.maxTargetSteps; ++step) {
-    ro.partition.proxies = k;
-    RemeshResult r = remeshSurface(mesh, planes, ro, progress);
-    const double value = measure(r);
-    steps.push_back({{"proxies", k}, {faces ? "faces" : "rmsd", value}});
-    say("target search: " + std::to_string(k) + " proxies -> " +
-        (faces ? std::to_string(static_cast<long>(value)) + " faces" : std::to_string(value) + " RMSD"));
-    bool better;
-    if (faces) {
-      const double gap = std::abs(value - o.targetFaces) / o.targetFaces;
-      better = gap < bestGap;
-      if (better) bestGap = gap;
-      if (value < o.targetFaces) below = std::max(below, k); else above = std::min(above, k);
-    } else {
-      // Prefer the smallest K meeting the error; until one does, the most accurate.
-      const bool meets = value <= o.targetError;
-      const double gap = meets ? k : maxK + 1 + value;
-      better = gap < bestGap;
-      if (better) bestGap = gap;
-      if (meets) above = std::min(above, k); else below = std::max(below, k);
-    }
-    if (better) {
-      best = std::move(r);
-      bestK = k;
-    }
-    if (faces && bestGap < 0.05) break;
-    // Next candidate: proportional rescaling, kept strictly inside the bracket.
-    const double ratio = faces ? o.targetFaces / std::max(1.0, value) : std::max(0.05, value / o.targetError);
-    int next = static_cast<int>(std::lround(k * std::clamp(ratio, 0.25, 4.0)));
-    if (next <= below || next >= above) next = (below + std::min(above, maxK + 1)) / 2;
-    next = std::clamp(next, 1, maxK);
-    if (next == k || next <= below || next >= above) break;
-    k = next;
-  }
-  record = {{"kind", faces ? "faces" : "error"},
-            {"requested", faces ? nlohmann::json(o.targetFaces) : nlohmann::json(o.targetError)},
-            {"proxies", bestK},
-            {"steps", steps}};
-  return best;
+  if (o.target == TargetKind::kError) return remeshToError(mesh, input, planes, o, progress, say, record);
+  return remeshSurface(mesh, planes, o.remeshOptions, progress);
 }
 
 }  // namespace
@@ -178,7 +173,6 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   if (o.target == TargetKind::kError && !(o.targetError > 0.0 && o.targetError < 1.0)) {
     throw UsageError("--error must be in (0, 1) (a fraction of the bounding-box diagonal)");
   }
-  if (o.maxTargetSteps < 1) throw UsageError("the target search needs at least one step");
   if (o.evaluate) o.evaluation.validate();
   checkOutputs(o);
 

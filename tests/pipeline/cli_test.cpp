@@ -372,6 +372,10 @@ TEST_F(Cli, FaceAndErrorTargets) {
   ASSERT_EQ(e.code, 0) << e.err;
   const auto re = nlohmann::json::parse(slurp(path("e.json")));
   EXPECT_EQ(re["target"]["kind"], "error");
+  EXPECT_TRUE(re["target"]["reached"].get<bool>());
+  EXPECT_LE(re["target"]["rmsd"].get<double>(), 0.01);
+  EXPECT_LE(re["target"]["steps"].size(), 2u);
+  EXPECT_EQ(re["target"]["faces"].get<long>(), re["output"]["faces"].get<long>());
   EXPECT_EQ(run("run " + path("m.ply") + " -o " + path("g.ply") + " --faces 300 --proxies 20").code, 2);
 }
 

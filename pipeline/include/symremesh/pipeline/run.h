@@ -27,8 +27,9 @@ enum class PlaneSource {
 // What the user asked for: a proxy count, a face count or an approximation error.
 enum class TargetKind {
   kProxies,  // --proxies K (RemeshOptions::partition.proxies)
-  kFaces,    // --faces F: the proxy count is searched so the output has about F faces
-  kError,    // --error E: the smallest proxy count found whose RMSD is <= E (fraction of the diagonal)
+  kFaces,    // --faces F: the collapses stop at F faces
+  kError,    // --error E: the fewest faces found whose RMSD is <= E (fraction of the diagonal): a
+             // first budget and at most one correction, on one partition
 };
 
 struct RunOptions {
@@ -47,7 +48,6 @@ struct RunOptions {
   TargetKind target = TargetKind::kProxies;
   int targetFaces = 0;          // for kFaces (>= 4)
   double targetError = 0.0;     // for kError, in (0, 1)
-  int maxTargetSteps = 8;       // remesh runs allowed for the kFaces / kError search
   std::vector<SymmetryPlane> givenPlanes;
   RepairOptions repair;
   DetectOptions detect;
