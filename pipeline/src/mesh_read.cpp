@@ -1,13 +1,18 @@
 // Mesh readers: OBJ, PLY (ASCII / binary little and big endian; `face` lists and Stanford
 // `tristrips`), OFF, STL (ASCII / binary). Hand-written so that every failure is a one-line
 // message naming the file and the problem, and so that large files parse quickly (from_chars).
+// Files come from strangers: a count in a header is only a claim, checked against the bytes that
+// follow before anything is reserved for it (a 250-byte PLY may declare four billion vertices),
+// and every value read from the data is range-checked before it is converted to an integer.
 #include "symremesh/core/errors.h"
 #include "symremesh/pipeline/mesh_io.h"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +29,34 @@ std::string lower(std::string s) {
   return s;
 }
 
+// Vertex indices are ints everywhere downstream.
+constexpr std::uint64_t kMaxVertices = INT_MAX;
+
+// The error for a header count the rest of the file cannot hold; `what` is the plural noun.
+[[noreturn]] void failDeclaredCount(const std::string& name, std::uint64_t declared,
+                                    const std::string& what, std::uint64_t most) {
+  throw InputError(name + ": header declares " + std::to_string(declared) + " " + what +
+                   " but the file holds at most " + std::to_string(most));
+}
+
+// Checks `declared` records of at least `recordBytes` bytes each against `available` bytes, then
+// takes them from `available`.
+void takeDeclared(const std::string& name, std::uint64_t declared, std::uint64_t recordBytes,
+                  const std::string& what, std::uint64_t& available) {
+  if (recordBytes == 0) return;
+  const std::uint64_t most = available / recordBytes;
+  if (declared > most) failDeclaredCount(name, declared, what, most);
+  available -= declared * recordBytes;
+}
+
+// A number for a message: integers as such, anything else (1e300, NaN) as printf's %g does.
+std::string numberText(double v) {
+  if (std::abs(v) < 1e15 && v == std::floor(v)) return std::to_string(static_cast<long long>(v));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 // ---------------------------------------------------------------------------------------------
 // A cursor over the file's text with number parsing; errors carry the line number.
 class TextCursor {
@@ -31,7 +64,7 @@ class TextCursor {
   TextCursor(std::string_view text, const std::string& name) : text_(text), name_(name) {}
 
   bool atEnd() const { return pos_ >= text_.size(); }
-  int line() const { return line_; }
+  std::size_t remaining() const { return text_.size() - std::min(pos_, text_.size()); }
 
   // Skips spaces and tabs (not newlines).
   void skipBlanks() {
@@ -118,7 +151,7 @@ class TextCursor {
   std::string_view text_;
   const std::string& name_;
   std::size_t pos_ = 0;
-  int line_ = 1;
+  std::size_t line_ = 1;
 };
 
 // Fans polygon `poly` (vertex indices) into triangles.
@@ -126,15 +159,22 @@ void addPolygon(const std::vector<int>& poly, IndexedMesh& mesh) {
   for (std::size_t i = 1; i + 1 < poly.size(); ++i) mesh.triangles.push_back({poly[0], poly[i], poly[i + 1]});
 }
 
-void requireTextContent(std::string_view data, const std::string& name, const char* format) {
+// Text: no NUL byte and at most 1 % control characters in the first 64 KiB.
+bool isTextContent(std::string_view data) {
   const std::size_t probe = std::min<std::size_t>(data.size(), 1 << 16);
   std::size_t bad = 0;
   for (std::size_t i = 0; i < probe; ++i) {
     const unsigned char c = static_cast<unsigned char>(data[i]);
-    if (c == 0) throw InputError(name + ": not a text " + format + " file (binary data)");
+    if (c == 0) return false;
     if (c < 9 || (c > 13 && c < 32)) ++bad;
   }
-  if (bad * 100 > probe) throw InputError(name + ": not a text " + format + " file (binary data)");
+  return bad * 100 <= probe;
+}
+
+void requireTextContent(std::string_view data, const std::string& name, const char* format) {
+  if (!isTextContent(data)) {
+    throw InputError(name + ": not a text " + format + " file (binary data)");
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -150,6 +190,7 @@ IndexedMesh readObj(std::string_view data, const std::string& name) {
     const std::string_view key = in.token();
     if (key == "v") {
       const double x = in.number(), y = in.number(), z = in.number();
+      if (mesh.positions.size() >= kMaxVertices) in.fail("more than 2^31 - 1 vertices");
       mesh.positions.emplace_back(x, y, z);
     } else if (key == "f") {
       poly.clear();
@@ -201,7 +242,7 @@ PlyType parsePlyType(const std::string& t, const std::string& name) {
   if (t == "uint" || t == "uint32") return PlyType::kUint32;
   if (t == "float" || t == "float32") return PlyType::kFloat32;
   if (t == "double" || t == "float64") return PlyType::kFloat64;
-  throw InputError(name + ": unknown PLY property type '" + t + "'");
+  throw InputError(name + ": unknown PLY property type '" + t.substr(0, 20) + "'");
 }
 
 std::size_t plySize(PlyType t) {
@@ -223,9 +264,44 @@ struct PlyProperty {
 
 struct PlyElement {
   std::string name;
-  std::size_t count = 0;
+  std::uint64_t count = 0;
   std::vector<PlyProperty> properties;
 };
+
+// The plural noun of an element in messages.
+std::string plyNoun(const std::string& element) {
+  if (element == "vertex") return "vertices";
+  if (element == "face") return "faces";
+  if (element == "tristrips") return "triangle strips";
+  return "'" + element.substr(0, 20) + "' elements";
+}
+
+// The property holding the vertex indices of a face or tristrips element, or -1.
+int plyIndexList(const PlyElement& e) {
+  int found = -1;
+  for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+    const PlyProperty& p = e.properties[i];
+    if (p.isList && (p.name == "vertex_indices" || p.name == "vertex_index")) found = i;
+  }
+  return found;
+}
+
+// The fewest bytes a record of `e` can take. Binary: the size of each scalar and list count and,
+// for a face's index list, of three indices. Text: a character and a separator per number.
+std::uint64_t plyRecordMinBytes(const PlyElement& e, bool ascii) {
+  const int faceList = e.name == "face" ? plyIndexList(e) : -1;
+  std::uint64_t bytes = 0;
+  for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
+    const PlyProperty& p = e.properties[i];
+    const std::uint64_t items = i == faceList ? 3 : 0;
+    if (ascii) {
+      bytes += 2 * (1 + items);
+    } else {
+      bytes += p.isList ? plySize(p.countType) + items * plySize(p.type) : plySize(p.type);
+    }
+  }
+  return bytes;
+}
 
 // Reads binary scalars of any PLY type with the file's byte order.
 class BinaryCursor {
@@ -233,9 +309,10 @@ class BinaryCursor {
   BinaryCursor(std::string_view data, std::size_t pos, bool bigEndian, const std::string& name)
       : data_(data), pos_(pos), swap_(bigEndian), name_(name) {}
 
+  std::size_t remaining() const { return data_.size() - pos_; }
   double read(PlyType t) {
     const std::size_t n = plySize(t);
-    if (pos_ + n > data_.size()) throw InputError(name_ + ": truncated binary PLY data");
+    if (n > remaining()) throw InputError(name_ + ": truncated binary PLY data");
     unsigned char b[8];
     std::memcpy(b, data_.data() + pos_, n);
     pos_ += n;
@@ -252,8 +329,8 @@ class BinaryCursor {
     }
     return 0.0;
   }
-  void skip(std::size_t bytes) {
-    if (pos_ + bytes > data_.size()) throw InputError(name_ + ": truncated binary PLY data");
+  void skip(std::uint64_t bytes) {
+    if (bytes > remaining()) throw InputError(name_ + ": truncated binary PLY data");
     pos_ += bytes;
   }
 
@@ -264,29 +341,31 @@ class BinaryCursor {
   const std::string& name_;
 };
 
-IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttributes* attributes) {
-  // Header.
-  if (data.substr(0, 3) != "ply") throw InputError(name + ": not a PLY file (missing 'ply' magic)");
-  const std::size_t headerEnd = data.find("end_header");
-  if (headerEnd == std::string_view::npos) throw InputError(name + ": PLY header has no end_header");
-  std::size_t bodyStart = data.find('\n', headerEnd);
-  if (bodyStart == std::string_view::npos) bodyStart = data.size(); else ++bodyStart;
-  std::istringstream header{std::string(data.substr(0, headerEnd))};
-  std::string line, format;
+// A colour channel as a byte; out-of-range values saturate.
+std::uint8_t colorByte(double v) {
+  if (std::isnan(v)) return 0;
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0));
+}
+
+std::vector<PlyElement> parsePlyHeader(std::string_view header, const std::string& name,
+                                       std::string& format) {
+  std::istringstream in{std::string(header)};
+  std::string line;
   std::vector<PlyElement> elements;
-  while (std::getline(header, line)) {
+  while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream ls(line);
     std::string key;
     ls >> key;
+    const std::string shown = line.substr(0, 60);
     if (key == "format") {
       ls >> format;
     } else if (key == "element") {
       PlyElement e;
       long long count = -1;
       ls >> e.name >> count;
-      if (!ls || count < 0) throw InputError(name + ": bad PLY element line '" + line + "'");
-      e.count = static_cast<std::size_t>(count);
+      if (!ls || count < 0) throw InputError(name + ": bad PLY element line '" + shown + "'");
+      e.count = static_cast<std::uint64_t>(count);
       elements.push_back(e);
     } else if (key == "property") {
       if (elements.empty()) throw InputError(name + ": PLY property before any element");
@@ -303,16 +382,42 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
         p.type = parsePlyType(t, name);
         ls >> p.name;
       }
-      if (!ls) throw InputError(name + ": bad PLY property line '" + line + "'");
+      if (!ls) throw InputError(name + ": bad PLY property line '" + shown + "'");
       elements.back().properties.push_back(p);
     }
   }
+  return elements;
+}
+
+IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttributes* attributes) {
+  // 1. Header.
+  if (data.substr(0, 3) != "ply") throw InputError(name + ": not a PLY file (missing 'ply' magic)");
+  const std::size_t headerEnd = data.find("end_header");
+  if (headerEnd == std::string_view::npos) throw InputError(name + ": PLY header has no end_header");
+  std::size_t bodyStart = data.find('\n', headerEnd);
+  if (bodyStart == std::string_view::npos) bodyStart = data.size(); else ++bodyStart;
+  std::string format;
+  const std::vector<PlyElement> elements = parsePlyHeader(data.substr(0, headerEnd), name, format);
   const bool ascii = format == "ascii";
   const bool big = format == "binary_big_endian";
   if (!ascii && !big && format != "binary_little_endian") {
-    throw InputError(name + ": unknown PLY format '" + format + "'");
+    throw InputError(name + ": unknown PLY format '" + format.substr(0, 30) + "'");
   }
 
+  // 2. Every element count against the bytes after the header, before anything is reserved (the
+  //    last number of a text body needs no separator, hence the one byte more).
+  std::uint64_t available = data.size() - bodyStart + (ascii ? 1 : 0);
+  std::uint64_t declaredVertices = 0;
+  for (const PlyElement& e : elements) {
+    takeDeclared(name, e.count, plyRecordMinBytes(e, ascii), plyNoun(e.name), available);
+    if (e.name == "vertex") declaredVertices += e.count;
+  }
+  if (declaredVertices > kMaxVertices) {
+    throw InputError(name + ": header declares " + std::to_string(declaredVertices) +
+                     " vertices, more than the 2^31 - 1 supported");
+  }
+
+  // 3. Body.
   IndexedMesh mesh;
   bool haveVertices = false;
   TextCursor text(ascii ? data.substr(bodyStart) : std::string_view(), name);
@@ -323,19 +428,33 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
     if (text.atEnd()) throw InputError(name + ": truncated ASCII PLY data");
     return text.number();
   };
+  // A list's length, checked against the bytes left for its entries.
+  auto readListLength = [&](const PlyProperty& prop) {
+    const double value = readValue(prop.countType);
+    const double room = ascii ? static_cast<double>((text.remaining() + 1) / 2)
+                              : static_cast<double>(bin.remaining() / plySize(prop.type));
+    if (!(value >= 0.0) || value != std::floor(value)) {
+      throw InputError(name + ": bad PLY list length " + numberText(value));
+    }
+    if (value > room) {
+      throw InputError(name + ": truncated " + (ascii ? "ASCII" : "binary") +
+                       " PLY data (a list of " + numberText(value) + " entries)");
+    }
+    return static_cast<std::size_t>(value);
+  };
   std::vector<int> poly;
   for (const PlyElement& e : elements) {
+    if (e.properties.empty()) continue;  // records of no bytes
     const bool isVertex = e.name == "vertex";
     const bool isFace = e.name == "face";
     const bool isStrip = e.name == "tristrips";
-    int ix = -1, iy = -1, iz = -1, ilist = -1, iid = -1, ired = -1, igreen = -1, iblue = -1;
+    const int ilist = isFace || isStrip ? plyIndexList(e) : -1;
+    int ix = -1, iy = -1, iz = -1, iid = -1, ired = -1, igreen = -1, iblue = -1;
     for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
       const auto& p = e.properties[i];
       if (isVertex && !p.isList && p.name == "x") ix = i;
       if (isVertex && !p.isList && p.name == "y") iy = i;
       if (isVertex && !p.isList && p.name == "z") iz = i;
-      if ((isFace || isStrip) && p.isList &&
-          (p.name == "vertex_indices" || p.name == "vertex_index")) ilist = i;
       if (isFace && attributes && !p.isList) {
         if (!attributes->faceIdName.empty() && p.name == attributes->faceIdName) iid = i;
         if (p.name == "red") ired = i;
@@ -346,12 +465,12 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
     if (isVertex && (ix < 0 || iy < 0 || iz < 0)) throw InputError(name + ": PLY vertex element lacks x, y or z");
     if ((isFace || isStrip) && ilist < 0) throw InputError(name + ": PLY " + e.name + " element lacks vertex_indices");
     if (isVertex) {
-      mesh.positions.reserve(e.count);
+      mesh.positions.reserve(mesh.positions.size() + e.count);
       haveVertices = true;
     }
     const bool faceColors = ired >= 0 && igreen >= 0 && iblue >= 0;
     const bool readFaceScalars = iid >= 0 || faceColors;
-    for (std::size_t r = 0; r < e.count; ++r) {
+    for (std::uint64_t r = 0; r < e.count; ++r) {
       Vec3 p = Vec3::Zero();
       const std::size_t firstTriangle = mesh.triangles.size();
       double faceId = 0.0;
@@ -366,9 +485,9 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
           const double v = readValue(prop.type);
           if (isFace) {
             if (i == iid) faceId = v;
-            if (i == ired) color[0] = static_cast<std::uint8_t>(v);
-            if (i == igreen) color[1] = static_cast<std::uint8_t>(v);
-            if (i == iblue) color[2] = static_cast<std::uint8_t>(v);
+            if (i == ired) color[0] = colorByte(v);
+            if (i == igreen) color[1] = colorByte(v);
+            if (i == iblue) color[2] = colorByte(v);
             continue;
           }
           if (i == ix) p.x() = v;
@@ -376,12 +495,10 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
           else if (i == iz) p.z() = v;
           continue;
         }
-        const double countValue = readValue(prop.countType);
-        if (countValue < 0 || countValue > 1e9) throw InputError(name + ": bad PLY list length");
-        const std::size_t count = static_cast<std::size_t>(countValue);
+        const std::size_t count = readListLength(prop);
         if (i != ilist) {
           if (ascii) {
-            for (std::size_t k = 0; k < count; ++k) text.number();
+            for (std::size_t k = 0; k < count; ++k) readValue(prop.type);
           } else {
             bin.skip(count * plySize(prop.type));
           }
@@ -395,10 +512,10 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
             poly.push_back(-1);
             continue;
           }
-          if (!haveVertices || idx < 0 || idx >= static_cast<double>(mesh.positions.size()) ||
+          if (!haveVertices || !(idx >= 0) || idx >= static_cast<double>(mesh.positions.size()) ||
               idx != std::floor(idx)) {
-            throw InputError(name + ": face index " + std::to_string(static_cast<long long>(idx)) +
-                             " out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
+            throw InputError(name + ": face index " + numberText(idx) + " out of range (" +
+                             std::to_string(mesh.positions.size()) + " vertices)");
           }
           poly.push_back(static_cast<int>(idx));
         }
@@ -422,6 +539,10 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
       }
       if (isVertex) mesh.positions.push_back(p);
       if (isFace && attributes) {
+        if (iid >= 0 && !(faceId >= INT_MIN && faceId <= INT_MAX && faceId == std::floor(faceId))) {
+          throw InputError(name + ": face " + std::to_string(r) + ": " + attributes->faceIdName +
+                           " " + numberText(faceId) + " is not an integer");
+        }
         for (std::size_t t = firstTriangle; t < mesh.triangles.size(); ++t) {
           if (iid >= 0) attributes->faceIds.push_back(static_cast<int>(faceId));
           if (faceColors) attributes->faceColors.push_back(color);
@@ -442,7 +563,7 @@ IndexedMesh readOff(std::string_view data, const std::string& name) {
     throw InputError(name + ": not an OFF file (missing OFF header)");
   }
   if (magic != "OFF" && magic != "COFF" && magic != "NOFF" && magic != "CNOFF") {
-    throw InputError(name + ": unsupported OFF variant '" + std::string(magic) + "'");
+    throw InputError(name + ": unsupported OFF variant '" + std::string(magic.substr(0, 20)) + "'");
   }
   const bool normals = magic.find('N') != std::string_view::npos;
   const bool colors = magic.front() == 'C';
@@ -453,6 +574,12 @@ IndexedMesh readOff(std::string_view data, const std::string& name) {
   in.skipSpace(true);
   in.integer();  // edge count, unused
   if (nv < 0 || nf < 0) in.fail("negative element counts");
+  // A vertex takes at least "0 0 0" and a separator, a face "3 0 1 2" and a separator (the last
+  // number of the file needs none, hence the one byte more).
+  std::uint64_t available = in.remaining() + 1;
+  takeDeclared(name, static_cast<std::uint64_t>(nv), 6, "vertices", available);
+  takeDeclared(name, static_cast<std::uint64_t>(nf), 8, "faces", available);
+  if (static_cast<std::uint64_t>(nv) > kMaxVertices) in.fail("more than 2^31 - 1 vertices");
   IndexedMesh mesh;
   mesh.positions.reserve(static_cast<std::size_t>(nv));
   for (long long i = 0; i < nv; ++i) {
@@ -468,7 +595,11 @@ IndexedMesh readOff(std::string_view data, const std::string& name) {
     if (in.atEnd()) throw InputError(name + ": truncated OFF file (face " + std::to_string(f) + ")");
     const long long n = in.integer();
     if (n < 3) in.fail("face with fewer than 3 vertices");
+    if (static_cast<std::uint64_t>(n) > in.remaining() / 2 + 1) {
+      in.fail("face of " + std::to_string(n) + " vertices runs past the end of the file");
+    }
     poly.clear();
+    poly.reserve(static_cast<std::size_t>(n));
     for (long long k = 0; k < n; ++k) {
       const long long idx = in.integer();
       if (idx < 0 || idx >= nv) in.fail("face index " + std::to_string(idx) + " out of range");
@@ -483,11 +614,15 @@ IndexedMesh readOff(std::string_view data, const std::string& name) {
 // ---------------------------------------------------------------------------------------------
 IndexedMesh readStl(std::string_view data, const std::string& name) {
   IndexedMesh mesh;
-  // Binary STL: 80-byte header, uint32 count, 50 bytes per triangle.
+  // Binary STL: 80-byte header, uint32 count, 50 bytes per triangle. A file whose size matches its
+  // count is binary even when its header starts with "solid", as some exporters write it.
+  const bool text = data.substr(0, 5) == "solid" && isTextContent(data);
   if (data.size() >= 84) {
     std::uint32_t n = 0;
     std::memcpy(&n, data.data() + 80, 4);
-    if (data.size() == 84 + 50ull * n) {
+    const std::uint64_t expected = 84 + 50ull * n;
+    if (data.size() == expected) {
+      if (3ull * n > kMaxVertices) throw InputError(name + ": more than 2^31 - 1 vertices");
       mesh.positions.reserve(3ull * n);
       for (std::uint32_t t = 0; t < n; ++t) {
         const char* rec = data.data() + 84 + 50ull * t + 12;
@@ -501,12 +636,19 @@ IndexedMesh readStl(std::string_view data, const std::string& name) {
       }
       return mesh;
     }
+    if (!text) {
+      if (data.size() < expected) failDeclaredCount(name, n, "triangles", (data.size() - 84) / 50);
+      throw InputError(name + ": header declares " + std::to_string(n) +
+                       " triangles but the file has " + std::to_string(data.size() - expected) +
+                       " bytes more (a corrupt binary STL file)");
+    }
   }
-  if (data.substr(0, 5) != "solid") {
-    if (data.size() >= 84) throw InputError(name + ": truncated or corrupt binary STL file");
+  if (!text) {
+    if (data.substr(0, 5) == "solid") {
+      throw InputError(name + ": not a text STL file (binary data)");
+    }
     throw InputError(name + ": not an STL file");
   }
-  requireTextContent(data, name, "STL");
   TextCursor in(data, name);
   std::vector<int> poly;
   while (true) {
@@ -515,6 +657,7 @@ IndexedMesh readStl(std::string_view data, const std::string& name) {
     const std::string_view key = in.token();
     if (key == "vertex") {
       const double x = in.number(), y = in.number(), z = in.number();
+      if (mesh.positions.size() >= kMaxVertices) in.fail("more than 2^31 - 1 vertices");
       poly.push_back(static_cast<int>(mesh.positions.size()));
       mesh.positions.emplace_back(x, y, z);
     } else if (key == "endloop") {
@@ -525,6 +668,23 @@ IndexedMesh readStl(std::string_view data, const std::string& name) {
     in.skipLine();
   }
   return mesh;
+}
+
+// The whole file; a file that is not regular (a pipe) is read to its end.
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open for reading");
+  std::string data;
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > 0) {
+    data.resize(static_cast<std::size_t>(size));
+    in.read(data.data(), static_cast<std::streamsize>(size));
+    data.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  if (!in.bad()) data.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path + ": read error");
+  return data;
 }
 
 }  // namespace
@@ -543,15 +703,49 @@ MeshFormat meshFormatFromPath(const std::string& path) {
   throw UsageError(path + ": unknown mesh format '" + ext + "' (use .obj, .ply, .off or .stl)");
 }
 
+IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string& name) {
+  MeshAttributes ignored;
+  return readMesh(data, format, name, ignored);
+}
+
+IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string& name,
+                     MeshAttributes& attributes) {
+  const std::string wantedId = attributes.faceIdName;
+  attributes = MeshAttributes{};
+  attributes.faceIdName = wantedId;
+  if (data.empty()) throw InputError(name + ": empty file");
+
+  IndexedMesh mesh;
+  switch (format) {
+    case MeshFormat::kObj: mesh = readObj(data, name); break;
+    case MeshFormat::kPly: mesh = readPly(data, name, &attributes); break;
+    case MeshFormat::kOff: mesh = readOff(data, name); break;
+    case MeshFormat::kStl: mesh = readStl(data, name); break;
+  }
+
+  // Validation common to every format.
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    if (!mesh.positions[v].allFinite()) {
+      throw InputError(name + ": vertex " + std::to_string(v) +
+                       " has a NaN or infinite coordinate");
+    }
+  }
+  if (attributes.faceIds.size() != mesh.numFaces()) attributes.faceIds.clear();
+  if (attributes.faceColors.size() != mesh.numFaces()) attributes.faceColors.clear();
+  if (mesh.triangles.empty()) {
+    if (mesh.positions.empty()) throw InputError(name + ": no vertices and no faces");
+    throw InputError(name + ": no faces (" + std::to_string(mesh.positions.size()) +
+                     " vertices: a point cloud, not a mesh)");
+  }
+  return mesh;
+}
+
 IndexedMesh readMeshFile(const std::string& path) {
   MeshAttributes ignored;
   return readMeshFile(path, ignored);
 }
 
 IndexedMesh readMeshFile(const std::string& path, MeshAttributes& attributes) {
-  const std::string wantedId = attributes.faceIdName;
-  attributes = MeshAttributes{};
-  attributes.faceIdName = wantedId;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
@@ -561,34 +755,7 @@ IndexedMesh readMeshFile(const std::string& path, MeshAttributes& attributes) {
   } catch (const UsageError& e) {
     throw InputError(e.what());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open for reading");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path + ": read error");
-  if (data.empty()) throw InputError(path + ": empty file");
-
-  IndexedMesh mesh;
-  switch (format) {
-    case MeshFormat::kObj: mesh = readObj(data, path); break;
-    case MeshFormat::kPly: mesh = readPly(data, path, &attributes); break;
-    case MeshFormat::kOff: mesh = readOff(data, path); break;
-    case MeshFormat::kStl: mesh = readStl(data, path); break;
-  }
-
-  // Validation common to every format.
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    if (!mesh.positions[v].allFinite()) {
-      throw InputError(path + ": vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
-    }
-  }
-  if (attributes.faceIds.size() != mesh.numFaces()) attributes.faceIds.clear();
-  if (attributes.faceColors.size() != mesh.numFaces()) attributes.faceColors.clear();
-  if (mesh.triangles.empty()) {
-    if (mesh.positions.empty()) throw InputError(path + ": no vertices and no faces");
-    throw InputError(path + ": no faces (" + std::to_string(mesh.positions.size()) +
-                     " vertices: a point cloud, not a mesh)");
-  }
-  return mesh;
+  return readMesh(readWholeFile(path), format, path, attributes);
 }
 
 }  // namespace symremesh

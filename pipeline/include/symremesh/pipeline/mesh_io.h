@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace symremesh {
@@ -18,8 +19,9 @@ enum class MeshFormat { kObj, kPly, kOff, kStl };
 MeshFormat meshFormatFromPath(const std::string& path);
 
 // Reads a mesh file. Throws InputError with a one-line message naming the file and the problem:
-// missing, a directory, empty, unknown or corrupt content, truncated binary data, NaN or infinite
-// coordinates, face indices out of range, no faces (a point cloud).
+// missing, a directory, empty, unknown or corrupt content, truncated binary data, a header that
+// declares more elements than the file can hold, NaN or infinite coordinates, face indices out of
+// range, no faces (a point cloud). Reads the file into memory and parses it with readMesh.
 IndexedMesh readMeshFile(const std::string& path);
 
 // Optional per-face and per-vertex data written to PLY (ignored by OBJ and OFF).
@@ -37,6 +39,16 @@ struct MeshAttributes {
 // red/green/blue colours (when present); the other fields are cleared. Polygons fanned into several
 // triangles repeat their attributes.
 IndexedMesh readMeshFile(const std::string& path, MeshAttributes& attributes);
+
+// Parses the bytes of a whole mesh file held in memory (the one implementation behind
+// readMeshFile; the fuzz targets call it directly). `name` names the input in messages. Every count
+// a header declares is checked against what the remaining bytes can hold before anything is
+// allocated for it (exactly for binary records of fixed size; at one byte per character and
+// separator for text), so memory stays within a small multiple of data.size(): the result holds at
+// most 32 bytes per input byte. Throws InputError as readMeshFile does.
+IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string& name);
+IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string& name,
+                     MeshAttributes& attributes);
 
 // Writes `mesh` in the format given by the extension (.obj, .ply binary, .off) atomically: to a
 // temporary file in the same folder, then renamed over `path`. Throws OutputError (nothing is
