@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace symremesh {
@@ -29,9 +30,16 @@ std::vector<SymmetryPlane> parsePlanes(const nlohmann::json& doc, const std::str
       if (!p["normal"][k].is_number()) throw InputError(where + ": \"normal\" must be numbers");
       n[k] = p["normal"][k].get<double>();
     }
-    if (!n.allFinite() || n.norm() < 1e-12) throw InputError(where + ": normal is zero or not finite");
+    // The length too must be finite (components of 1e300 are finite, their norm is not), and so
+    // must the offset once divided by it.
+    const double length = n.norm();
+    if (!n.allFinite() || !std::isfinite(length) || length < 1e-12) {
+      throw InputError(where + ": normal is zero or not finite");
+    }
+    const double offset = p["offset"].get<double>();
+    if (!std::isfinite(offset / length)) throw InputError(where + ": offset is not finite");
     SymmetryPlane sp;
-    sp.plane = Plane(n, p["offset"].get<double>());
+    sp.plane = Plane(n, offset);
     auto number = [&](const char* key, double fallback) {
       if (!p.contains(key)) return fallback;
       if (!p[key].is_number()) throw InputError(where + ": \"" + key + "\" must be a number");
@@ -45,15 +53,10 @@ std::vector<SymmetryPlane> parsePlanes(const nlohmann::json& doc, const std::str
   return planes;
 }
 
-std::vector<SymmetryPlane> readPlanesFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open for reading");
+std::vector<SymmetryPlane> parsePlanesText(std::string_view text, const std::string& name) {
   nlohmann::json doc;
   try {
-    in >> doc;
+    doc = nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::exception& e) {
     // "[json.exception.parse_error.101] parse error at line 1, column 1: ...; last read: '...'"
     // without the library's tag and the echo of the input (which may be binary).
@@ -62,9 +65,20 @@ std::vector<SymmetryPlane> readPlanesFile(const std::string& path) {
       msg.erase(0, tag + 2);
     if (const auto echo = msg.find("; last read"); echo != std::string::npos) msg.erase(echo);
     if (msg.size() > 160) msg = msg.substr(0, 157) + "...";
-    throw InputError(path + ": malformed JSON: " + msg);
+    throw InputError(name + ": malformed JSON: " + msg);
   }
-  return parsePlanes(doc, path);
+  return parsePlanes(doc, name);
+}
+
+std::vector<SymmetryPlane> readPlanesFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open for reading");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path + ": read error");
+  return parsePlanesText(text, path);
 }
 
 nlohmann::json planesToJson(const std::vector<SymmetryPlane>& planes) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace symremesh {
@@ -16,6 +17,10 @@ namespace symremesh {
 // Reads a planes file; malformed JSON, a missing field or a zero normal is an InputError naming
 // the file and the plane. Per-face support is not stored in the file.
 std::vector<SymmetryPlane> readPlanesFile(const std::string& path);
+
+// Parses the text of a planes file held in memory (the implementation behind readPlanesFile; the
+// fuzz target calls it directly); `name` names it in messages.
+std::vector<SymmetryPlane> parsePlanesText(std::string_view text, const std::string& name);
 
 // Parses a planes document (the `path` only names it in messages).
 std::vector<SymmetryPlane> parsePlanes(const nlohmann::json& doc, const std::string& path);
