@@ -8,4 +8,9 @@ symremesh_add_test(pipeline_tests
 symremesh_add_test(cli_tests SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE SYMREMESH_CLI="$<TARGET_FILE:symremesh>")
 add_dependencies(cli_tests symremesh)
-target_include_directories(pipeline_tests PRIVATE ${STB_INCLUDE_DIR})
+# reader_checks.h and the inputs the fuzz targets found problems with (tests/fuzz/regressions),
+# replayed by mesh_io_test and planes_file_test.
+target_include_directories(pipeline_tests PRIVATE ${STB_INCLUDE_DIR}
+                                                  ${PROJECT_SOURCE_DIR}/tests/fuzz)
+target_compile_definitions(pipeline_tests PRIVATE
+  SYMREMESH_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")

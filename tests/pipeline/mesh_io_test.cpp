@@ -1,4 +1,5 @@
 // Read/write round trips for every format, and every kind of bad input.
+#include "reader_checks.h"
 #include "shapes.h"
 #include "test_paths.h"
 
@@ -7,10 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace fs = std::filesystem;
 using namespace symremesh;
@@ -20,6 +23,27 @@ namespace {
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The message of the InputError that parsing `data` in memory throws ("" and a failure if none).
+std::string inputErrorOf(const std::string& data, MeshFormat format) {
+  try {
+    readMesh(data, format, "mem");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
+template <typename T>
+void appendBytes(std::string& out, T value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
 }
 
 void expectSameMesh(const IndexedMesh& a, const IndexedMesh& b, double tol) {
@@ -147,7 +171,14 @@ TEST_F(MeshIo, BadInputsGiveOneLineErrorsNamingTheFile) {
   std::ifstream in(path("full.ply"), std::ios::binary);
   std::string full((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   writeText(path("trunc.ply"), full.substr(0, full.size() - 37));
-  EXPECT_NE(expectInputError(path("trunc.ply")).find("truncated"), std::string::npos);
+  // Short of whole records: the header's count is checked against the bytes first (issue #33).
+  EXPECT_NE(expectInputError(path("trunc.ply")).find("header declares 80 faces but the file holds at most 77"),
+            std::string::npos);
+  writeText(path("trunc-list.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2\n");
+  EXPECT_NE(expectInputError(path("trunc-list.ply")).find("truncated"), std::string::npos);
   // NaN / infinite coordinates.
   writeText(path("nan.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_NE(expectInputError(path("nan.obj")).find("NaN"), std::string::npos);
@@ -194,4 +225,139 @@ TEST_F(MeshIo, ReadsSharedMeshes) {
   EXPECT_EQ(readMeshFile(igea).numFaces(), 268686u);
   SYMREMESH_REQUIRE_SHARED_MESH(small, "bunny-small.off");
   EXPECT_EQ(readMeshFile(small).numFaces(), 6966u);
+}
+
+TEST_F(MeshIo, ReadsFromMemoryAsFromAFile) {
+  const IndexedMesh mesh = test::torus(12, 6);
+  for (const char* ext : {".obj", ".ply", ".off"}) {
+    const std::string p = path(std::string("t") + ext);
+    writeMeshFile(p, mesh);
+    expectSameMesh(readMeshFile(p), readMesh(readBytes(p), meshFormatFromPath(p), p), 0.0);
+  }
+  EXPECT_NE(inputErrorOf("", MeshFormat::kObj).find("mem: empty file"), std::string::npos);
+}
+
+// The reports of issue #33: a 250-byte PLY declaring four billion vertices and faces, a 30-byte
+// OFF declaring three billion vertices. Both used to allocate first and run out of memory.
+TEST_F(MeshIo, HeaderCountsAreCheckedAgainstTheFileBeforeAnyAllocation) {
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 4000000000\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const std::size_t header = ply.size();
+  ply.resize(250, '\0');
+  writeText(path("huge.ply"), ply);
+  EXPECT_EQ(expectInputError(path("huge.ply")),
+            path("huge.ply") + ": header declares 4000000000 vertices but the file holds at most " +
+                std::to_string((250 - header) / 12));
+  writeText(path("huge.off"), "OFF\n3000000000 1 0\n0 0 0\n1 0\n");
+  EXPECT_EQ(
+      expectInputError(path("huge.off")),
+      path("huge.off") + ": header declares 3000000000 vertices but the file holds at most 2");
+
+  // Binary PLY: exactly what the bytes hold. 5 vertices of 12 bytes and one triangle (13 bytes)
+  // need 73 bytes; 72 hold the vertices and no face.
+  const std::string head =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string body;
+  for (int k = 0; k < 15; ++k) appendBytes(body, static_cast<float>(k % 4));
+  appendBytes(body, std::uint8_t{3});
+  for (std::int32_t v : {0, 1, 2}) appendBytes(body, v);
+  EXPECT_EQ(readMesh(head + body, MeshFormat::kPly, "mem").numFaces(), 1u);
+  EXPECT_EQ(inputErrorOf(head + body.substr(0, 72), MeshFormat::kPly),
+            "mem: header declares 1 faces but the file holds at most 0");
+  EXPECT_EQ(inputErrorOf(head + body.substr(0, 59), MeshFormat::kPly),
+            "mem: header declares 5 vertices but the file holds at most 4");
+  // A list length beyond the bytes left, and one that is not a count at all.
+  std::string longList = head + body.substr(0, 60);
+  appendBytes(longList, std::uint8_t{200});
+  longList.append(12, '\0');
+  EXPECT_NE(inputErrorOf(longList, MeshFormat::kPly).find("a list of 200 entries"),
+            std::string::npos);
+  const std::string floatCount =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list float int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\nnan 0 1 2\n";
+  EXPECT_NE(inputErrorOf(floatCount, MeshFormat::kPly).find("bad PLY list length nan"),
+            std::string::npos);
+  // ASCII PLY: at least a character and a separator per number.
+  EXPECT_EQ(
+      inputErrorOf("ply\nformat ascii 1.0\nelement vertex 100\nproperty float x\nproperty float y\n"
+                   "property float z\nend_header\n0 0 0\n1 0 0\n",
+                   MeshFormat::kPly),
+      "mem: header declares 100 vertices but the file holds at most 2");
+  // An element of no properties declared four billion times costs nothing.
+  EXPECT_EQ(
+      readMesh("ply\nformat ascii 1.0\nelement nothing 4000000000\nelement vertex 3\n"
+               "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+               "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+               MeshFormat::kPly, "mem")
+          .numFaces(),
+      1u);
+
+  // OFF: the faces after the vertices, and a polygon longer than the rest of the file.
+  EXPECT_EQ(inputErrorOf("OFF\n3 1000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::kOff),
+            "mem: header declares 1000 faces but the file holds at most 1");
+  EXPECT_NE(inputErrorOf("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n", MeshFormat::kOff)
+                .find("runs past the end of the file"),
+            std::string::npos);
+
+  // Binary STL: 50 bytes per triangle after the 84-byte header, exactly.
+  std::string stl(80, ' ');
+  appendBytes(stl, std::uint32_t{1000000000});
+  stl.append(3 * 50 + 7, '\0');
+  EXPECT_EQ(inputErrorOf(stl, MeshFormat::kStl),
+            "mem: header declares 1000000000 triangles but the file holds at most 3");
+  // ... also when the 80-byte header starts with "solid", as some exporters write it.
+  stl.replace(0, 5, "solid");
+  EXPECT_EQ(inputErrorOf(stl, MeshFormat::kStl),
+            "mem: header declares 1000000000 triangles but the file holds at most 3");
+}
+
+// Values that do not fit the integer they become are errors, not undefined behaviour.
+TEST_F(MeshIo, OutOfRangeValuesAreInputErrors) {
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float "
+      "z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nproperty float proxy\n"
+      "property float red\nproperty float green\nproperty float blue\nend_header\n0 0 0\n1 0 0\n0 "
+      "1 0\n";
+  EXPECT_EQ(inputErrorOf(head + "3 0 1 1e300 0 0 0 0\n", MeshFormat::kPly),
+            "mem: face index 1e+300 out of range (3 vertices)");
+  MeshAttributes attributes;
+  attributes.faceIdName = "proxy";
+  EXPECT_THROW(readMesh(head + "3 0 1 2 1e300 0 0 0\n", MeshFormat::kPly, "mem", attributes),
+               InputError);
+  // Colours saturate.
+  const IndexedMesh m =
+      readMesh(head + "3 0 1 2 7 -5 1e300 nan\n", MeshFormat::kPly, "mem", attributes);
+  ASSERT_EQ(attributes.faceColors.size(), 1u);
+  EXPECT_EQ(attributes.faceColors[0], (std::array<std::uint8_t, 3>{0, 255, 0}));
+  EXPECT_EQ(attributes.faceIds, std::vector<int>{7});
+  EXPECT_EQ(m.numFaces(), 1u);
+}
+
+// Every input a fuzz target ever broke a promise on (tests/fuzz/regressions/FORMAT/,
+// docs/fuzzing.md) keeps it now: a valid mesh or a one-line InputError, within 1 s.
+TEST_F(MeshIo, FuzzRegressionInputsKeepTheReadersPromises) {
+  const std::pair<const char*, MeshFormat> formats[] = {{"obj", MeshFormat::kObj},
+                                                        {"ply", MeshFormat::kPly},
+                                                        {"off", MeshFormat::kOff},
+                                                        {"stl", MeshFormat::kStl}};
+  std::size_t inputs = 0;
+  for (const auto& [folder, format] : formats) {
+    const fs::path dir = fs::path(SYMREMESH_FUZZ_REGRESSIONS) / folder;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string data = readBytes(entry.path().string());
+      const auto start = std::chrono::steady_clock::now();
+      EXPECT_EQ(fuzz::checkMeshReader(data, format), "") << entry.path();
+      EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                1.0)
+          << entry.path();
+      ++inputs;
+    }
+  }
+  EXPECT_GT(inputs, 0u);
 }

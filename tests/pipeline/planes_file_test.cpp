@@ -1,3 +1,4 @@
+#include "reader_checks.h"
 #include "test_paths.h"
 
 #include "symremesh/core/errors.h"
@@ -7,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 using namespace symremesh;
 
@@ -64,4 +67,42 @@ TEST(PlanesFile, PlaneArgument) {
   EXPECT_THROW(parsePlaneArgument("0,0,0,1"), UsageError);
   EXPECT_THROW(parsePlaneArgument("1,0,0,1,2"), UsageError);
   EXPECT_THROW(parsePlaneArgument("a,b,c,d"), UsageError);
+}
+
+TEST(PlanesFile, ParsesTextInMemoryAsFromAFile) {
+  const std::string text = R"({"planes": [{"normal": [0, 0, 3], "offset": 1.5, "score": 0.5}]})";
+  const auto planes = parsePlanesText(text, "mem");
+  ASSERT_EQ(planes.size(), 1u);
+  EXPECT_DOUBLE_EQ(planes[0].plane.normal().z(), 1.0);
+  EXPECT_DOUBLE_EQ(planes[0].plane.offset(), 0.5);
+  EXPECT_DOUBLE_EQ(planes[0].score, 0.5);
+}
+
+// Finite numbers whose norm or quotient is not: an error naming the file and the plane (the
+// plane's own check used to throw a message without either).
+TEST(PlanesFile, NormalsAndOffsetsThatOverflowAreInputErrors) {
+  auto messageOf = [](const std::string& text) {
+    try {
+      parsePlanesText(text, "mem");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(messageOf(R"({"planes": [{"normal": [1e300, 1e300, 0], "offset": 0}]})"),
+            "mem: plane 0: normal is zero or not finite");
+  EXPECT_EQ(messageOf(R"({"planes": [{"normal": [1e-11, 0, 0], "offset": 1e300}]})"),
+            "mem: plane 0: offset is not finite");
+  EXPECT_EQ(messageOf(R"({"planes": []} trailing)").find("mem: malformed JSON: "), 0u);
+}
+
+// Every planes file the fuzz target broke a promise on (tests/fuzz/regressions/planes/) keeps it.
+TEST(PlanesFile, FuzzRegressionInputsKeepTheReadersPromises) {
+  const std::filesystem::path dir = std::filesystem::path(SYMREMESH_FUZZ_REGRESSIONS) / "planes";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no planes regressions";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(fuzz::checkPlanesReader(data), "") << entry.path();
+  }
 }
