@@ -3,8 +3,13 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 CMAKE    ?= cmake
 SYMREMESH = $(BUILD)/pipeline/symremesh
+# make fuzz: the libFuzzer targets of the readers, FUZZ_SECONDS each (docs/fuzzing.md).
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 300
+FUZZ_TARGETS ?= obj ply off stl planes
+FUZZ_FLAGS   ?= --coverage
 
-.PHONY: all bootstrap configure build demo test sanitize docs format clean
+.PHONY: all bootstrap configure build demo test sanitize fuzz docs format clean
 
 all: build
 
@@ -37,6 +42,16 @@ sanitize: bootstrap
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    SYMREMESH_SANITIZE=1 ctest --output-on-failure -j $(JOBS)
 
+# Every reader and the planes file under libFuzzer with ASan + UBSan, built with clang in its own
+# folder, FUZZ_SECONDS per target one after the other, then the coverage each corpus reaches.
+# The corpus grows in $(FUZZ_BUILD)/tests/fuzz/corpus; findings land in .../artifacts.
+fuzz:
+	@scripts/bootstrap fuzz
+	@$(CMAKE) -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	    -DSYMREMESH_FUZZ=ON -DSYMREMESH_BUILD_TESTS=OFF -DSYMREMESH_BUILD_BENCHMARKS=OFF > /dev/null
+	@$(CMAKE) --build $(FUZZ_BUILD) -j $(JOBS) --target symremesh_fuzzers
+	@tests/fuzz/run $(FUZZ_FLAGS) $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 docs: build
 	@scripts/make-docs $(SYMREMESH)
 
@@ -44,4 +59,4 @@ format:
 	@clang-format -i $$(git ls-files '*.h' '*.cpp')
 
 clean:
-	rm -rf $(BUILD) build-sanitize out
+	rm -rf $(BUILD) build-sanitize $(FUZZ_BUILD) out
