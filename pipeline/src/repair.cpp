@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/repair.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -223,6 +224,69 @@ void sortFacesCanonically(std::vector<std::array<int, 3>>& faces, const std::vec
   for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = keyed[f].face;
 }
 
+// The most faces any vertex of `polygons` has.
+std::size_t largestValence(const std::vector<std::vector<std::size_t>>& polygons, std::size_t points) {
+  std::vector<std::size_t> valence(points, 0);
+  std::size_t largest = 0;
+  for (const auto& poly : polygons)
+    for (std::size_t v : poly) largest = std::max(largest, ++valence[v]);
+  return largest;
+}
+
+// Builds `mesh` from an oriented triangle soup in which each directed edge has at most one face
+// (what orient_polygon_soup returns) in time linear in its size: the same vertices, faces and
+// face corners, in the same order, as PMP::polygon_soup_to_polygon_mesh gives, with another
+// numbering of the halfedges. CGAL's Euler::add_face finds each edge and each border gap by
+// walking around the vertex, so a vertex shared by a million faces (a fanned disc) costs 10^12
+// steps there. Returns false, leaving `mesh` empty, if the soup is not a polygon mesh.
+bool buildMeshInLinearTime(const std::vector<Point3>& points,
+                           const std::vector<std::vector<std::size_t>>& polygons, SurfaceMesh& mesh) {
+  using Halfedge = SurfaceMesh::Halfedge_index;
+  using Vertex = SurfaceMesh::Vertex_index;
+  mesh.clear();
+  mesh.reserve(points.size(), 3 * polygons.size() / 2 + 3, polygons.size());
+  for (const Point3& p : points) mesh.add_vertex(p);
+  // Faces: each directed edge gets the halfedge of its face; a new edge unless its reverse exists.
+  std::unordered_map<std::uint64_t, Halfedge> directed;
+  directed.reserve(3 * polygons.size());
+  const std::uint64_t n = points.size();
+  for (const auto& poly : polygons) {
+    const SurfaceMesh::Face_index f = mesh.add_face();
+    std::array<Halfedge, 3> h;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t a = poly[k], b = poly[(k + 1) % 3];
+      const auto reverse = directed.find(b * n + a);
+      h[k] = reverse != directed.end() ? mesh.opposite(reverse->second)
+                                       : mesh.add_edge(Vertex(a), Vertex(b));
+      if (!directed.emplace(a * n + b, h[k]).second || !mesh.is_border(h[k])) {
+        mesh.clear();
+        return false;
+      }
+      mesh.set_face(h[k], f);
+      mesh.set_halfedge(Vertex(b), h[k]);
+    }
+    for (int k = 0; k < 3; ++k) mesh.set_next(h[k], h[(k + 1) % 3]);
+    mesh.set_halfedge(f, h[2]);  // as add_face: the face's corners start at poly[0]
+  }
+  // Borders: a border halfedge into v continues with the border halfedge out of v that closes
+  // its fan of faces (a vertex may have several fans); border vertices point at a border halfedge.
+  for (Halfedge h : mesh.halfedges()) {
+    if (!mesh.is_border(h)) continue;
+    Halfedge out = mesh.opposite(h);
+    do {
+      out = mesh.opposite(mesh.prev(out));
+    } while (!mesh.is_border(out));
+    mesh.set_next(h, out);
+    mesh.set_halfedge(mesh.target(h), h);
+  }
+  return true;
+}
+
+// Above this many faces on one vertex, the mesh is built in linear time instead of by CGAL.
+// CGAL's build stays the rule because the halfedge numbering reaches every later stage, and so
+// the outputs; it costs about the sum of the squared valences.
+constexpr std::size_t kLargestValenceForCgalBuild = 1024;
+
 }  // namespace
 
 void RepairOptions::validate() const {
@@ -345,7 +409,10 @@ RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
 
   // 4. Build the mesh; split any remaining non-manifold vertex.
   SurfaceMesh& mesh = result.mesh;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if (largestValence(polygons, points.size()) <= kLargestValenceForCgalBuild ||
+      !buildMeshInLinearTime(points, polygons, mesh)) {
+    PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  }
   report.splitVertices += static_cast<long>(PMP::duplicate_non_manifold_vertices(mesh));
 
   // 5. Closed components face outward (positive signed volume).

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 using namespace symremesh;
@@ -215,4 +218,66 @@ TEST(Repair, TheOrderOfTheFileDoesNotChangeTheRepairedMesh) {
     EXPECT_EQ(r.report.duplicateFaces, 2);
     EXPECT_LT(meanCentroidStep(b), 0.2 * meanCentroidStep(shuffled));
   }
+}
+
+// Issue #33: a vertex shared by a million faces. CGAL's build walks around the vertex for every
+// face added (100 s for 100,000 faces); above a valence of 1024 the repair builds the mesh in
+// linear time, into the same mesh.
+namespace {
+
+// A closed cone of n faces around its apex and n around its base's centre; with `fans`, also two
+// open fans of 2000 faces meeting at one vertex.
+IndexedMesh coneAndFans(int n, bool fans) {
+  const double pi = std::acos(-1.0);
+  IndexedMesh m;
+  m.positions = {Vec3(0, 0, 1), Vec3(0, 0, 0)};
+  for (int i = 0; i < n; ++i)
+    m.positions.emplace_back(std::cos(2 * pi * i / n), std::sin(2 * pi * i / n), 0);
+  for (int i = 0; i < n; ++i) {
+    const int a = 2 + i, b = 2 + (i + 1) % n;
+    m.triangles.push_back({0, a, b});
+    m.triangles.push_back({1, b, a});
+  }
+  if (!fans) return m;
+  const int base = static_cast<int>(m.positions.size());
+  m.positions.emplace_back(5, 0, 0);
+  for (int i = 0; i <= 2000; ++i)
+    m.positions.emplace_back(5 + std::cos(pi * i / 2000), std::sin(pi * i / 2000), 0);
+  for (int i = 0; i <= 2000; ++i)
+    m.positions.emplace_back(5 + std::cos(pi * i / 2000), -std::sin(pi * i / 2000), 1);
+  for (int i = 0; i < 2000; ++i) {
+    m.triangles.push_back({base, base + 1 + i, base + 2 + i});
+    m.triangles.push_back({base, base + 2002 + i + 1, base + 2002 + i});
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(Repair, AVertexOfHugeValenceIsBuiltInLinearTime) {
+  // The same faces, corners and order as CGAL's build of the same triangles (small enough for
+  // CGAL's build to be quick, large enough for the linear one).
+  for (bool fans : {false, true}) {
+    const RepairResult r = repairMesh(coneAndFans(3000, fans));
+    EXPECT_TRUE(r.mesh.is_valid(false));
+    const IndexedMesh built = toIndexedMesh(r.mesh);
+    const IndexedMesh rebuilt = toIndexedMesh(toSurfaceMesh(built));
+    EXPECT_EQ(built.triangles, rebuilt.triangles);
+    EXPECT_EQ(built.positions, rebuilt.positions);
+    if (!fans) {
+      expectValid(r.mesh, true);
+      EXPECT_EQ(r.report.borderEdges, 0);
+    } else {
+      EXPECT_EQ(r.report.splitVertices, 1);  // the fans' common vertex
+      EXPECT_EQ(r.report.borderEdges, 2 * 2002);
+      EXPECT_EQ(r.report.components, 3);
+    }
+  }
+  // Two vertices of valence 200,000.
+  const int n = std::getenv("SYMREMESH_SANITIZE") ? 20000 : 200000;
+  const auto start = std::chrono::steady_clock::now();
+  const RepairResult r = repairMesh(coneAndFans(n, false));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 20.0);
+  EXPECT_EQ(r.report.outputFaces, 2 * n);
+  expectValid(r.mesh, true);
 }
