@@ -725,9 +725,16 @@ IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string
 
   // Validation common to every format.
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    if (!mesh.positions[v].allFinite()) {
+    const Vec3& p = mesh.positions[v];
+    if (!p.allFinite()) {
       throw InputError(name + ": vertex " + std::to_string(v) +
                        " has a NaN or infinite coordinate");
+    }
+    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      throw InputError(name + ": vertex " + std::to_string(v) + " has a coordinate of " +
+                       numberText(p.cwiseAbs().maxCoeff()) + ", beyond the " +
+                       numberText(kMaxCoordinate) +
+                       " symremesh computes with (scale the mesh down)");
     }
   }
   if (attributes.faceIds.size() != mesh.numFaces()) attributes.faceIds.clear();

@@ -7,6 +7,7 @@
 
 #include "symremesh/core/errors.h"
 #include "symremesh/core/morton.h"
+#include "symremesh/pipeline/mesh_io.h"
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -18,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -224,6 +226,13 @@ void sortFacesCanonically(std::vector<std::array<int, 3>>& faces, const std::vec
   for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = keyed[f].face;
 }
 
+// A number for a message, as printf's %g writes it.
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 // The most faces any vertex of `polygons` has.
 std::size_t largestValence(const std::vector<std::vector<std::size_t>>& polygons, std::size_t points) {
   std::vector<std::size_t> valence(points, 0);
@@ -325,8 +334,18 @@ RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
   // 1. Weld, relative to the diagonal of the referenced vertices.
   const BoundingBox box = boundingBox(soup.positions);
   const double diag = box.diagonal();
-  if (!(diag > 0.0) || !std::isfinite(diag)) {
-    throw InputError("all faces are degenerate (the mesh has zero extent)");
+  const double largest = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
+  if (!(largest <= kMaxCoordinate)) {
+    throw InputError("coordinates reach " + shortNumber(largest) + ", beyond the " +
+                     shortNumber(kMaxCoordinate) +
+                     " symremesh computes with (scale the mesh down)");
+  }
+  const double extent = (box.max - box.min).stableNorm();  // the diagonal, even below 1e-154
+  if (!(extent > 0.0)) throw InputError("all faces are degenerate (the mesh has zero extent)");
+  if (extent < kMinExtent) {
+    throw InputError("the mesh spans only " + shortNumber(extent) +
+                     " (its bounding-box diagonal), below the " + shortNumber(kMinExtent) +
+                     " symremesh computes with (scale the mesh up)");
   }
   const std::vector<int> order = lexicographicOrder(soup.positions);
   const std::vector<int> rep =

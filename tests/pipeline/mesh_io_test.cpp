@@ -361,3 +361,13 @@ TEST_F(MeshIo, FuzzRegressionInputsKeepTheReadersPromises) {
   }
   EXPECT_GT(inputs, 0u);
 }
+
+// Finite coordinates too large to compute areas with (issue #33: 1e300) are refused by every
+// reader, so that evaluate and render refuse them too.
+TEST_F(MeshIo, CoordinatesBeyondTheLimitAreInputErrors) {
+  EXPECT_EQ(inputErrorOf("v 0 0 0\nv 1e300 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::kObj),
+            "mem: vertex 1 has a coordinate of 1e+300, beyond the 1e+60 symremesh computes with "
+            "(scale the mesh down)");
+  EXPECT_EQ(
+      readMesh("v 0 0 0\nv -9e59 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::kObj, "mem").numFaces(), 1u);
+}

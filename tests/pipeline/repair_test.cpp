@@ -281,3 +281,21 @@ TEST(Repair, AVertexOfHugeValenceIsBuiltInLinearTime) {
   EXPECT_EQ(r.report.outputFaces, 2 * n);
   expectValid(r.mesh, true);
 }
+
+// Coordinates beyond what areas squared can hold, or a mesh too small for them: a message.
+TEST(Repair, CoordinatesBeyondWhatTheMeshCanBeComputedWithAreInputErrors) {
+  for (double scale : {1e61, 1e-62}) {
+    IndexedMesh soup = test::icosphere(1);
+    for (Vec3& p : soup.positions) p *= scale;
+    try {
+      repairMesh(soup);
+      ADD_FAILURE() << scale;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(scale > 1 ? "scale the mesh down" : "scale the mesh up"),
+                std::string::npos)
+          << e.what();
+    }
+    for (Vec3& p : soup.positions) p *= (scale > 1 ? 0.98e60 : 1.02e-60) / scale;
+    EXPECT_EQ(repairMesh(soup).report.outputFaces, 80) << scale;  // within the limits
+  }
+}

@@ -15,6 +15,13 @@ namespace symremesh {
 
 enum class MeshFormat { kObj, kPly, kOff, kStl };
 
+// The lengths symremesh computes with: areas squared (a length to the fourth power) summed over
+// millions of faces neither overflow nor underflow. Readers refuse coordinates beyond
+// kMaxCoordinate; the repair refuses a mesh whose bounding-box diagonal is below kMinExtent.
+// (Fine from 1e-75 to 1e75 on suzanne; 1e100 overflowed in remesh, 1e-100 underflowed in repair.)
+inline constexpr double kMaxCoordinate = 1e60;
+inline constexpr double kMinExtent = 1e-60;
+
 // Format from the file extension (case-insensitive); throws UsageError for anything else.
 MeshFormat meshFormatFromPath(const std::string& path);
 
