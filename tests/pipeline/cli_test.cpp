@@ -11,9 +11,13 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iostream>
 #include <sstream>
 #include <utility>
 
@@ -40,9 +44,10 @@ class Cli : public ::testing::Test {
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(path(name), std::ios::binary) << text;
   }
-  Outcome run(const std::string& args) const {
+  // `prefix` goes before the command in the shell (e.g. "ulimit -v N && ").
+  Outcome run(const std::string& args, const std::string& prefix = "") const {
     const std::string out = path("stdout.txt"), err = path("stderr.txt");
-    const std::string cmd = std::string(SYMREMESH_CLI) + " " + args + " > " + out + " 2> " + err + " < /dev/null";
+    const std::string cmd = prefix + std::string(SYMREMESH_CLI) + " " + args + " > " + out + " 2> " + err + " < /dev/null";
     const int status = std::system(cmd.c_str());
     Outcome o;
     o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -559,4 +564,156 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   const std::string a = slurp(path("m_out.obj")), b = slurp(path("s_out.obj"));
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b);
+}
+
+// Issue #33: headers that declare billions of elements. Both ran out of memory (exit 1).
+TEST_F(Cli, HeadersDeclaringBillionsOfElementsExitWith3) {
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 4000000000\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  ply.resize(250, '\0');
+  write("huge.ply", ply);
+  expectFailure("run " + path("huge.ply") + " -o " + path("out.ply"), 3,
+                "huge.ply: header declares 4000000000 vertices but the file holds at most",
+                path("out.ply"));
+  write("huge.off", "OFF\n3000000000 1 0\n0 0 0\n1 0\n");
+  expectFailure("run " + path("huge.off") + " -o " + path("out.ply"), 3,
+                "huge.off: header declares 3000000000 vertices but the file holds at most 2",
+                path("out.ply"));
+}
+
+namespace {
+
+// A binary PLY of `positions` and of `faces` triangles face(0), face(1), ..., written in chunks.
+void writeBinaryPly(const std::string& file, const std::vector<std::array<float, 3>>& positions,
+                    std::size_t faces, const std::function<std::array<int, 3>(std::size_t)>& face) {
+  std::ofstream out(file, std::ios::binary);
+  out << "ply\nformat binary_little_endian 1.0\nelement vertex " << positions.size()
+      << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << faces
+      << "\nproperty list uchar int vertex_indices\nend_header\n";
+  out.write(reinterpret_cast<const char*>(positions.data()),
+            static_cast<std::streamsize>(positions.size() * sizeof(positions[0])));
+  std::string chunk;
+  for (std::size_t f = 0; f < faces; ++f) {
+    const std::array<int, 3> t = face(f);
+    chunk.push_back(3);
+    chunk.append(reinterpret_cast<const char*>(t.data()), sizeof(t));
+    if (chunk.size() > (1 << 20) || f + 1 == faces) {
+      out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+      chunk.clear();
+    }
+  }
+}
+
+// The hostile meshes of issue #33, item 4, with `faces` faces (binary PLY files in `dir`).
+struct HostileMeshes {
+  std::string degenerate;  // every face a sliver on a line
+  std::string withTetra;   // the same and a tetrahedron
+  std::string fan;         // a cone fanned from its apex: one vertex shared by every face
+  std::string huge;        // an octahedron at 1e300
+};
+
+HostileMeshes writeHostileMeshes(const fs::path& dir, std::size_t faces) {
+  HostileMeshes m{(dir / "degenerate.ply").string(),
+                  (dir / "degenerate-and-tetrahedron.ply").string(), (dir / "fan.ply").string(),
+                  (dir / "huge.obj").string()};
+  std::vector<std::array<float, 3>> line(faces + 2);
+  for (std::size_t i = 0; i < line.size(); ++i) line[i] = {static_cast<float>(i), 0, 0};
+  auto sliver = [](std::size_t f) {
+    const int i = static_cast<int>(f);
+    return std::array<int, 3>{i, i + 1, i + 2};
+  };
+  writeBinaryPly(m.degenerate, line, faces, sliver);
+  const int t0 = static_cast<int>(line.size());
+  for (const auto& p : {std::array<float, 3>{0, 0, 10}, {1, 0, 10}, {0, 1, 10}, {0, 0, 11}})
+    line.push_back(p);
+  writeBinaryPly(m.withTetra, line, faces + 4, [&](std::size_t f) {
+    const std::array<std::array<int, 3>, 4> tetra{{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+    if (f < faces) return sliver(f);
+    const auto& t = tetra[f - faces];
+    return std::array<int, 3>{t0 + t[0], t0 + t[1], t0 + t[2]};
+  });
+  std::vector<std::array<float, 3>> cone{{0, 0, 1}};
+  const double pi = std::acos(-1.0);
+  for (std::size_t i = 0; i < faces; ++i) {
+    cone.push_back({static_cast<float>(std::cos(2 * pi * i / faces)),
+                    static_cast<float>(std::sin(2 * pi * i / faces)), 0});
+  }
+  writeBinaryPly(m.fan, cone, faces, [faces](std::size_t f) {
+    return std::array<int, 3>{0, 1 + static_cast<int>(f), 1 + static_cast<int>((f + 1) % faces)};
+  });
+  std::ofstream(m.huge) << "v 1e300 0 0\nv -1e300 0 0\nv 0 1e300 0\nv 0 -1e300 0\nv 0 0 1e300\n"
+                           "v 0 0 -1e300\nf 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\n"
+                           "f 4 2 6\nf 1 4 6\n";
+  return m;
+}
+
+// Faces of the hostile meshes: SYMREMESH_HOSTILE_FACES, by default a million.
+std::size_t hostileFaces() {
+  const char* env = std::getenv("SYMREMESH_HOSTILE_FACES");
+  return env ? std::stoul(env) : 1000000;
+}
+
+// A fixed limit of address space for a command on a mesh of `faces` faces: 2 GB and 2 KB a face
+// (4 GB for a million faces), as the prefix of a shell command.
+std::string addressSpaceLimit(std::size_t faces) {
+  return "ulimit -v " + std::to_string(2097152 + 2 * faces) + " && ";
+}
+
+}  // namespace
+
+// Issue #33, item 4: valid but hostile meshes end with a clear message or a valid result within
+// a fixed limit of address space. SYMREMESH_HOSTILE_FACES=10000000 gives the figures of
+// docs/fuzzing.md.
+TEST_F(Cli, HostileMeshesEndWithAMessageOrAResultWithinBoundedMemory) {
+  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "address space limits and ASan do not mix";
+  const std::size_t n = hostileFaces();
+  const HostileMeshes m = writeHostileMeshes(dir_, n);
+  const std::string limit = addressSpaceLimit(n);
+  auto limited = [&](const std::string& args) {
+    const auto start = std::chrono::steady_clock::now();
+    const Outcome o = run(args, limit);
+    std::cerr << "[ hostile  ] " << args.substr(0, args.find(' ', 8)) << ": exit " << o.code
+              << " in "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+              << " s\n";
+    return o;
+  };
+
+  Outcome o = limited("run " + m.degenerate + " -o " + path("degenerate-out.ply"));
+  EXPECT_EQ(o.code, 3) << o.err;
+  EXPECT_NE(o.err.find("degenerate.ply: all faces are degenerate"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(path("degenerate-out.ply")));
+
+  o = limited("run " + m.withTetra + " -o " + path("tetrahedron.obj") + " --report " +
+              path("tetrahedron.json"));
+  EXPECT_EQ(o.code, 0) << o.err;
+  ASSERT_TRUE(fs::exists(path("tetrahedron.json")));
+  const auto report = nlohmann::json::parse(slurp(path("tetrahedron.json")));
+  EXPECT_EQ(report["repair"]["output_faces"].get<long>(), 4);
+  EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
+
+  // Read, repair and detect finish on the fan (the repair's build was quadratic in the valence);
+  // `run` does not yet (DISABLED_HostileFanRunsThroughRemesh).
+  o = limited("detect " + m.fan + " -o " + path("fan.json"));
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(fs::exists(path("fan.json")));
+
+  o = limited("--quiet run " + m.huge + " -o " + path("huge-out.ply"));
+  EXPECT_EQ(o.code, 3) << o.err;
+  EXPECT_NE(o.err.find("huge.obj: vertex 0 has a coordinate of 1e+300"), std::string::npos)
+      << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+}
+
+// A cone fanned from its apex through `run`: crashes in remesh (a stack overflow in CGAL's k-d
+// tree under TriangleTree, built on ~n/2 triangles whose first corner is the apex, from
+// computeMirrorMaps; with --no-symmetry from VertexFitTarget), already at 100,000 faces.
+// Run with --gtest_also_run_disabled_tests once that is fixed.
+TEST_F(Cli, DISABLED_HostileFanRunsThroughRemesh) {
+  const std::size_t n = hostileFaces();
+  const HostileMeshes m = writeHostileMeshes(dir_, n);
+  const Outcome o = run("run " + m.fan + " -o " + path("fan-out.ply"), addressSpaceLimit(n));
+  EXPECT_TRUE(o.code == 0 || o.code == 3) << o.code << "\n" << o.err;
 }
