@@ -626,7 +626,8 @@ HostileMeshes writeHostileMeshes(const fs::path& dir, std::size_t faces) {
   };
   writeBinaryPly(m.degenerate, line, faces, sliver);
   const int t0 = static_cast<int>(line.size());
-  for (const auto& p : {std::array<float, 3>{0, 0, 10}, {1, 0, 10}, {0, 1, 10}, {0, 0, 11}})
+  const float s = static_cast<float>(faces);  // as large as the line: the weld is relative
+  for (const auto& p : {std::array<float, 3>{0, 0, s}, {s, 0, s}, {0, s, s}, {0, 0, 2 * s}})
     line.push_back(p);
   writeBinaryPly(m.withTetra, line, faces + 4, [&](std::size_t f) {
     const std::array<std::array<int, 3>, 4> tetra{{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
