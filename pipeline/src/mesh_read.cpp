@@ -49,6 +49,15 @@ void takeDeclared(const std::string& name, std::uint64_t declared, std::uint64_t
   available -= declared * recordBytes;
 }
 
+// Text of the file quoted in a message: at most `max` characters, anything but printable ASCII
+// as '?', so that a file cannot put control sequences on the user's terminal.
+std::string shown(std::string_view text, std::size_t max = 20) {
+  std::string out(text.substr(0, max));
+  for (char& c : out)
+    if (c < 32 || c > 126) c = '?';
+  return out;
+}
+
 // A number for a message: integers as such, anything else (1e300, NaN) as printf's %g does.
 std::string numberText(double v) {
   if (std::abs(v) < 1e15 && v == std::floor(v)) return std::to_string(static_cast<long long>(v));
@@ -120,7 +129,7 @@ class TextCursor {
         throw InputError(name_ + ": line " + std::to_string(line_) +
                          ": coordinate is NaN or infinite");
       }
-      fail("expected a number, found '" + std::string(tok.substr(0, 20)) + "'");
+      fail("expected a number, found '" + shown(tok) + "'");
     }
     pos_ = static_cast<std::size_t>(ptr - text_.data());
     return v;
@@ -132,7 +141,7 @@ class TextCursor {
     const char* e = text_.data() + text_.size();
     if (b < e && *b == '+') ++b;
     auto [ptr, ec] = std::from_chars(b, e, v);
-    if (ec != std::errc()) fail("expected an integer, found '" + std::string(peekToken().substr(0, 20)) + "'");
+    if (ec != std::errc()) fail("expected an integer, found '" + shown(peekToken()) + "'");
     pos_ = static_cast<std::size_t>(ptr - text_.data());
     return v;
   }
@@ -199,7 +208,7 @@ IndexedMesh readObj(std::string_view data, const std::string& name) {
         long long idx = 0;
         auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), idx);
         if (ec != std::errc() || (ptr != tok.data() + tok.size() && *ptr != '/')) {
-          in.fail("bad face index '" + std::string(tok.substr(0, 20)) + "'");
+          in.fail("bad face index '" + shown(tok) + "'");
         }
         const long long n = static_cast<long long>(mesh.positions.size());
         const long long resolved = idx < 0 ? n + idx : idx - 1;
@@ -242,7 +251,7 @@ PlyType parsePlyType(const std::string& t, const std::string& name) {
   if (t == "uint" || t == "uint32") return PlyType::kUint32;
   if (t == "float" || t == "float32") return PlyType::kFloat32;
   if (t == "double" || t == "float64") return PlyType::kFloat64;
-  throw InputError(name + ": unknown PLY property type '" + t.substr(0, 20) + "'");
+  throw InputError(name + ": unknown PLY property type '" + shown(t) + "'");
 }
 
 std::size_t plySize(PlyType t) {
@@ -273,7 +282,7 @@ std::string plyNoun(const std::string& element) {
   if (element == "vertex") return "vertices";
   if (element == "face") return "faces";
   if (element == "tristrips") return "triangle strips";
-  return "'" + element.substr(0, 20) + "' elements";
+  return "'" + shown(element) + "' elements";
 }
 
 // The property holding the vertex indices of a face or tristrips element, or -1.
@@ -357,14 +366,15 @@ std::vector<PlyElement> parsePlyHeader(std::string_view header, const std::strin
     std::istringstream ls(line);
     std::string key;
     ls >> key;
-    const std::string shown = line.substr(0, 60);
     if (key == "format") {
       ls >> format;
     } else if (key == "element") {
       PlyElement e;
       long long count = -1;
       ls >> e.name >> count;
-      if (!ls || count < 0) throw InputError(name + ": bad PLY element line '" + shown + "'");
+      if (!ls || count < 0) {
+        throw InputError(name + ": bad PLY element line '" + shown(line, 60) + "'");
+      }
       e.count = static_cast<std::uint64_t>(count);
       elements.push_back(e);
     } else if (key == "property") {
@@ -382,7 +392,7 @@ std::vector<PlyElement> parsePlyHeader(std::string_view header, const std::strin
         p.type = parsePlyType(t, name);
         ls >> p.name;
       }
-      if (!ls) throw InputError(name + ": bad PLY property line '" + shown + "'");
+      if (!ls) throw InputError(name + ": bad PLY property line '" + shown(line, 60) + "'");
       elements.back().properties.push_back(p);
     }
   }
@@ -401,7 +411,7 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
   const bool ascii = format == "ascii";
   const bool big = format == "binary_big_endian";
   if (!ascii && !big && format != "binary_little_endian") {
-    throw InputError(name + ": unknown PLY format '" + format.substr(0, 30) + "'");
+    throw InputError(name + ": unknown PLY format '" + shown(format) + "'");
   }
 
   // 2. Every element count against the bytes after the header, before anything is reserved (the
@@ -563,7 +573,7 @@ IndexedMesh readOff(std::string_view data, const std::string& name) {
     throw InputError(name + ": not an OFF file (missing OFF header)");
   }
   if (magic != "OFF" && magic != "COFF" && magic != "NOFF" && magic != "CNOFF") {
-    throw InputError(name + ": unsupported OFF variant '" + std::string(magic.substr(0, 20)) + "'");
+    throw InputError(name + ": unsupported OFF variant '" + shown(magic) + "'");
   }
   const bool normals = magic.find('N') != std::string_view::npos;
   const bool colors = magic.front() == 'C';

@@ -26,6 +26,8 @@ inline std::string checkErrorMessage(const std::string& message) {
     return "error message does not start with the input's name: " + message;
   if (message.find('\n') != std::string::npos)
     return "error message of more than one line: " + message;
+  for (char c : message)
+    if (c >= 0 && c < 32) return "error message with a control character: " + message;
   if (message.size() > 400)
     return "error message longer than 400 characters: " + message.substr(0, 400);
   return "";

@@ -371,3 +371,13 @@ TEST_F(MeshIo, CoordinatesBeyondTheLimitAreInputErrors) {
   EXPECT_EQ(
       readMesh("v 0 0 0\nv -9e59 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::kObj, "mem").numFaces(), 1u);
 }
+
+// Text of the file quoted in a message is printable: a file cannot put control sequences on the
+// user's terminal.
+TEST_F(MeshIo, QuotedFileTextIsPrintable) {
+  const std::string comment = "# " + std::string(200, 'c') + "\n";  // under 1 % control characters
+  EXPECT_EQ(inputErrorOf(comment + "v 0 0 \x1b[2Jx\nf 1 2 3\n", MeshFormat::kObj),
+            "mem: line 2: expected a number, found '?[2Jx'");
+  EXPECT_EQ(inputErrorOf("ply\nformat \x1b]0;owned\x07 1.0\nend_header\n", MeshFormat::kPly),
+            "mem: unknown PLY format '?]0;owned?'");
+}
