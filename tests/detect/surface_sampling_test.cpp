@@ -1,6 +1,8 @@
 #include "symremesh/detect/surface_sampling.h"
 
+#include "symremesh/detect/nearest_samples.h"
 #include "shapes.h"
+#include "symmetry_shapes.h"
 
 #include <gtest/gtest.h>
 
@@ -41,6 +43,54 @@ TEST(SurfaceSampling, DeterministicForASeed) {
   for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i], b.points[i]);
   const SurfaceSamples c = sampleSurface(mesh, 5000, 10);
   EXPECT_NE(a.points.front(), c.points.front());
+}
+
+// The samples depend on the surface alone: a rigid motion with scaling, another order of the
+// faces and vertices, another starting corner of each face and reversed faces give the moved
+// samples (issue 32: the refinement's objective is then the same function in every pose).
+TEST(SurfaceSampling, SamplesMoveWithTheSurfaceWhateverItsOrder) {
+  const IndexedMesh mesh = test::mirrorTessellated(test::MirrorSymmetricShape(4), 4);
+  const SurfaceSamples a = sampleSurface(mesh, 8000, 7);
+  const test::RigidMotion motion = test::randomRigidMotion(5, 2.0, 1.5);
+  IndexedMesh moved = test::reordered(test::transformed(mesh, motion), 9);
+  for (std::size_t f = 0; f < moved.numFaces(); f += 2) std::swap(moved.triangles[f][1], moved.triangles[f][2]);
+  const SurfaceSamples b = sampleSurface(moved, 8000, 7);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  std::vector<Vec3> back;
+  for (const Vec3& p : b.points) back.push_back(motion.rotation.transpose() * (p - motion.translation) / motion.scale);
+  const NearestSampleIndex index(a.points);
+  std::vector<int> match;
+  std::vector<double> distance;
+  const double diagonal = boundingBox(mesh.positions).diagonal();
+  index.nearest(back, 1e-3 * diagonal, match, distance);
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < back.size(); ++i) same += match[i] >= 0 && distance[i] < 1e-12 * diagonal;
+  EXPECT_EQ(same, back.size());
+  // Another seed gives other points.
+  const SurfaceSamples c = sampleSurface(mesh, 8000, 8);
+  index.nearest(c.points, 1e-3 * diagonal, match, distance);
+  same = 0;
+  for (std::size_t i = 0; i < c.points.size(); ++i) same += match[i] >= 0 && distance[i] < 1e-12 * diagonal;
+  EXPECT_LT(same, c.points.size() / 100);
+}
+
+// Mirror-image faces about a symmetry plane through the centroid cannot be told apart by any
+// rigid invariant: they get mirror-image samples, so an exactly symmetric mesh has an exactly
+// symmetric sample set.
+TEST(SurfaceSampling, MirrorSymmetricMeshHasMirrorSymmetricSamples) {
+  const IndexedMesh mesh = test::mirrorTessellated(test::MirrorSymmetricShape(6), 4);
+  const SurfaceSamples s = sampleSurface(mesh, 8000, 3);
+  const Plane plane = test::MirrorSymmetricShape::symmetryPlane();
+  std::vector<Vec3> mirrored;
+  for (const Vec3& p : s.points) mirrored.push_back(plane.reflectPoint(p));
+  const NearestSampleIndex index(s.points);
+  std::vector<int> match;
+  std::vector<double> distance;
+  const double diagonal = boundingBox(mesh.positions).diagonal();
+  index.nearest(mirrored, 1e-3 * diagonal, match, distance);
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < mirrored.size(); ++i) same += match[i] >= 0 && distance[i] < 1e-12 * diagonal;
+  EXPECT_GT(same, 0.99 * mirrored.size());
 }
 
 TEST(SurfaceSampling, SkipsDegenerateAndInvalidFaces) {
