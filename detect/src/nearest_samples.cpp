@@ -74,4 +74,82 @@ void NearestSampleIndex::nearest(const std::vector<Vec3>& queries, double maxDis
   });
 }
 
+void NearestSampleIndex::buildGraph() const {
+  // Exact k nearest other points of every point (the tree with k + 1, the point itself first).
+  const std::size_t n = points_.size();
+  graph_.assign(n, {});
+  constexpr std::size_t kChunk = 1024;
+  constexpr int k = kGraphNeighbours + 1;
+  parallelForChunks(n, kChunk, [&](std::size_t begin, std::size_t end) {
+    const std::size_t count = end - begin;
+    std::vector<std::size_t> idx(count * k);
+    std::vector<float> d2(count * k);
+    flann::Matrix<float> qm(impl_->coords.data() + 3 * begin, count, 3);
+    flann::Matrix<std::size_t> im(idx.data(), count, k);
+    flann::Matrix<float> dm(d2.data(), count, k);
+    flann::SearchParams params(-1);
+    params.cores = 1;
+    impl_->index->knnSearch(qm, im, dm, k, params);
+    for (std::size_t i = 0; i < count; ++i) {
+      int filled = 0;
+      for (int j = 0; j < k && filled < kGraphNeighbours; ++j) {
+        const std::size_t other = idx[i * k + j];
+        if (other == begin + i || other >= n) continue;
+        graph_[begin + i][filled++] = static_cast<int>(other);
+      }
+      while (filled < kGraphNeighbours) graph_[begin + i][filled++] = static_cast<int>(begin + i);
+    }
+  });
+}
+
+void NearestSampleIndex::nearestFrom(const std::vector<Vec3>& queries, double maxDistance,
+                                     std::vector<int>& index, std::vector<double>& distance) const {
+  if (points_.empty()) {
+    index.assign(queries.size(), -1);
+    distance.assign(queries.size(), 0.0);
+    return;
+  }
+  std::call_once(graphBuilt_, [this] { buildGraph(); });
+  index.resize(queries.size(), -1);
+  distance.assign(queries.size(), 0.0);
+  // Phase 1: walks from the previous answers.
+  std::vector<unsigned char> lost(queries.size(), 0);
+  parallelFor(queries.size(), [&](std::size_t i) {
+    int j = index[i];
+    if (j < 0 || static_cast<std::size_t>(j) >= points_.size()) {
+      lost[i] = 1;
+      return;
+    }
+    const Vec3& q = queries[i];
+    double best = (points_[j] - q).squaredNorm();
+    for (;;) {
+      int next = j;
+      for (int other : graph_[j]) {
+        const double d = (points_[other] - q).squaredNorm();
+        if (d < best) best = d, next = other;
+      }
+      if (next == j) break;
+      j = next;
+    }
+    index[i] = j;
+    distance[i] = std::sqrt(best);
+  }, 512);
+  // Phase 2: the tree for the rest.
+  std::vector<Vec3> rest;
+  std::vector<std::size_t> where;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    if (!lost[i]) continue;
+    rest.push_back(queries[i]);
+    where.push_back(i);
+  }
+  if (rest.empty()) return;
+  std::vector<int> restIndex;
+  std::vector<double> restDistance;
+  nearest(rest, maxDistance, restIndex, restDistance);
+  for (std::size_t r = 0; r < rest.size(); ++r) {
+    index[where[r]] = restIndex[r];
+    distance[where[r]] = restDistance[r];
+  }
+}
+
 }  // namespace symremesh

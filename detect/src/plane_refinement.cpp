@@ -14,6 +14,11 @@
 #include <cmath>
 
 namespace symremesh {
+namespace {
+
+constexpr double kClearanceBounds = 3.0;
+
+}  // namespace
 
 void RefinementOptions::validate() const {
   if (maxIterations < 1) throw UsageError("refinement maxIterations must be >= 1");
@@ -50,12 +55,46 @@ RefinedPlane refinePlane(const Plane& initial, const SurfaceSamples& queries,
   Vec3 origin = Vec3::Zero();
   for (const Vec3& p : queries.points) origin += p;
   origin /= static_cast<double>(n);
+  double reach = 0.0;  // of the queries from their centroid
+  for (const Vec3& p : queries.points) reach = std::max(reach, (p - origin).norm());
+  // clearance[i]: a lower bound on the distance of query i's reflection to every sample (0 when
+  // it has a match). A query whose clearance is at least tau has no sample within tau and is not
+  // searched; the bound shrinks by the most any reflection can move when the plane moves.
+  std::vector<double> clearance(n, 0.0);
+  std::vector<std::size_t> active;
+  std::vector<Vec3> activeReflected;
+  std::vector<int> activeMatch;
+  std::vector<double> activeDistance;
+  match.assign(n, -1);
+  distance.assign(n, 0.0);
 
   for (int iteration = 1; iteration <= options.maxIterations; ++iteration) {
     result.iterations = iteration;
-    // Phase 1: symmetric points.
-    for (std::size_t i = 0; i < n; ++i) reflected[i] = plane.reflectPoint(queries.points[i]);
-    index.nearest(reflected, tau, match, distance);
+    // Phase 1: symmetric points, searched where a sample may be within tau: walked from the
+    // previous match after the first round (the plane moved a little), from the tree otherwise.
+    active.clear();
+    activeReflected.clear();
+    activeMatch.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (clearance[i] >= tau) continue;  // match[i] is -1
+      active.push_back(i);
+      activeReflected.push_back(plane.reflectPoint(queries.points[i]));
+      activeMatch.push_back(match[i]);
+    }
+    // The tree looks three bounds far, so that a query it finds nothing for is not searched
+    // again until the plane has moved by two bounds.
+    const double searched = kClearanceBounds * tau;
+    if (iteration == 1) {
+      index.nearest(activeReflected, searched, activeMatch, activeDistance);
+    } else {
+      index.nearestFrom(activeReflected, searched, activeMatch, activeDistance);
+    }
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      const std::size_t i = active[a];
+      match[i] = activeMatch[a];  // kept as the next walk's start even when beyond tau
+      distance[i] = activeDistance[a];
+      clearance[i] = match[i] < 0 ? searched : 0.0;
+    }
 
     // Phase 2: robust weights.
     double weightSum = 0.0;
@@ -109,6 +148,11 @@ RefinedPlane refinePlane(const Plane& initial, const SurfaceSamples& queries,
     // Phase 4: convergence and the bound schedule.
     const double turned = next.angleTo(plane);
     const double moved = next.offsetDistanceTo(plane) / diagonal;
+    // |gamma'(p) - gamma(p)| <= 2 (|n' - n| (2 |p| + |rho'|) + |rho' - rho|), p and rho relative
+    // to the origin.
+    const double chord = (next.normal() - plane.normal()).norm();
+    const double shift = 2.0 * (chord * (2.0 * reach + std::abs(rho0) + std::abs(step[2])) + std::abs(step[2]));
+    for (double& c : clearance) c = std::max(0.0, c - shift);
     const bool atFinalBound = tau <= finalBound;
     plane = next;
     if (atFinalBound && turned < options.angleTolerance && moved < options.offsetTolerance) {
