@@ -7,6 +7,10 @@ add_library(symremesh_detect
   src/nearest_samples.cpp
   src/plane_refinement.cpp
   src/plane_support.cpp
+  src/surface_projection.cpp
+  src/symmetry_error.cpp
+  src/surface_refinement.cpp
+  src/principal_frame.cpp
   src/detect.cpp
 )
 add_library(symremesh::detect ALIAS symremesh_detect)

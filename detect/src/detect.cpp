@@ -1,12 +1,15 @@
 // detectSymmetries: the whole detect stage in one call (Golovinskiy et al. 2007 §3.1 on top of
-// Podolak et al. 2006; REFERENCE.md §1). Phases, each timed:
+// Podolak et al. 2006; REFERENCE.md §1). Everything runs on the mesh moved into its principal
+// frame (principal_frame.h), which is the same for every pose of the input; the planes are moved
+// back at the end. Phases, each timed:
 //   voxelise  area-uniform samples -> grid functions at the coarse level and at gridSize
 //   transform S over the whole hemisphere at the coarse level (FFT self-convolution per direction)
 //   maxima    local maxima with wrap + NMS -> candidates, plus the maxima of each large part's own
 //             coarse transform when the mesh has several large parts
-//   refine    ISP on each candidate (sub-voxel accuracy), duplicates merged after refinement, the
-//             best-supported kept, score = S at gridSize for the refined plane (the fine grid's
-//             work is spent only there), sorted by score
+//   refine    ISP on each candidate (sub-voxel accuracy), duplicates merged, then each refined
+//             against the surface itself towards exactness and measured (symmetry error,
+//             strength), the strongest kept, score = S at gridSize for the refined plane (the fine
+//             grid's work is spent only there), sorted by strength (exact-aware, issue 32)
 //   support   per-face and total support of the kept planes
 #include "symremesh/detect/detect.h"
 
@@ -16,7 +19,11 @@
 #include "symremesh/detect/nearest_samples.h"
 #include "symremesh/detect/plane_refinement.h"
 #include "symremesh/detect/plane_support.h"
+#include "symremesh/detect/principal_frame.h"
 #include "symremesh/detect/principal_planes.h"
+#include "symremesh/detect/surface_projection.h"
+#include "symremesh/detect/surface_refinement.h"
+#include "symremesh/detect/symmetry_error.h"
 #include "symremesh/detect/surface_sampling.h"
 #include "symremesh/detect/symmetry_transform.h"
 
@@ -61,8 +68,9 @@ namespace {
 
 constexpr std::uint64_t kGridSeed = 0x5EED0001;
 constexpr std::uint64_t kSurfaceSeed = 0x5EED0002;
+constexpr std::uint64_t kQuerySeed = 0x5EED0003;
 constexpr double kGridSamplesPerVoxelArea = 4.0;  // splat density at the finest level
-constexpr int kQueryStride = 8;                   // ISP reflects every 8th surface sample
+constexpr int kQueryFraction = 8;                 // ISP reflects 1/8 as many points as there are samples
 constexpr double kDuplicateAngle = 3.0 * 3.14159265358979323846 / 180.0;  // after refinement
 constexpr double kPartAreaFraction = 0.15;  // parts this large get their own candidates
 constexpr double kDuplicateOffset = 0.02;                                  // fraction of diagonal
@@ -101,24 +109,30 @@ std::vector<int> levelSizes(int coarse, int fine) {
 
 }  // namespace
 
-DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& options,
+DetectResult detectSymmetries(const IndexedMesh& input, const DetectOptions& options,
                               const ProgressCallback& progress) {
   options.validate();
   DetectResult result;
   StageClock clock(result.timings);
 
-  // Phase 0: the input. Bounding box and sphere of the vertices that faces use.
-  if (mesh.numFaces() == 0) throw InputError("mesh has no faces");
+  // Phase 0: the input, checked, then moved into its principal frame (principal_frame.h): from
+  // here on everything is computed on `mesh`, which is the same in every pose of the input, and
+  // the planes are moved back at the end. Bounding box and sphere of the vertices faces use.
+  if (input.numFaces() == 0) throw InputError("mesh has no faces");
+  for (const auto& t : input.triangles) {
+    for (int v : t) {
+      if (v < 0 || static_cast<std::size_t>(v) >= input.numVertices()) {
+        throw InputError("face refers to vertex " + std::to_string(v) + " which does not exist");
+      }
+      if (!input.positions[v].allFinite()) throw InputError("mesh has a non-finite vertex");
+    }
+  }
+  const PrincipalFrame frame = principalFrame(input);
+  const IndexedMesh mesh = inFrame(input, frame);
   std::vector<Vec3> used;
   used.reserve(mesh.numFaces() * 3);
   for (const auto& t : mesh.triangles) {
-    for (int v : t) {
-      if (v < 0 || static_cast<std::size_t>(v) >= mesh.numVertices()) {
-        throw InputError("face refers to vertex " + std::to_string(v) + " which does not exist");
-      }
-      if (!mesh.positions[v].allFinite()) throw InputError("mesh has a non-finite vertex");
-      used.push_back(mesh.positions[v]);
-    }
+    for (int v : t) used.push_back(mesh.positions[v]);
   }
   const BoundingBox box = boundingBox(used);
   const double diagonal = box.diagonal();
@@ -162,8 +176,8 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
                            secondsSince(coarseStart)});
   if (options.keepTransform) {
     result.transform.gridSize = sizes.front();
-    result.transform.center = center;
-    result.transform.directions = hemisphere;
+    result.transform.center = frame.rotation.transpose() * center + frame.origin;
+    for (const Vec3& d : hemisphere) result.transform.directions.push_back(frame.rotation.transpose() * d);
     result.transform.offsets.resize(coarse.numOffsets());
     for (int m = 0; m < coarse.numOffsets(); ++m) result.transform.offsets[m] = coarse.relativeOffset(m);
     result.transform.values = coarseValues;
@@ -233,12 +247,8 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
   // onto itself kept, each scored by S at the finest grid.
   reportProgress(progress, "refine", 0.0);
   const NearestSampleIndex index(surface.points);
-  SurfaceSamples queries;
-  for (std::size_t s = 0; s < surface.points.size(); s += kQueryStride) {
-    queries.points.push_back(surface.points[s]);
-    queries.normals.push_back(surface.normals[s]);
-    queries.faces.push_back(surface.faces[s]);
-  }
+  const SurfaceSamples queries =
+      sampleSurface(mesh, static_cast<std::size_t>(options.surfaceSamples / kQueryFraction), kQuerySeed);
   // Candidates are independent: refined in parallel, each by a pure function of its start.
   std::vector<RefinedPlane> refined(starts.size());
   parallelFor(starts.size(), [&](std::size_t ci) {
@@ -246,33 +256,58 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
                               diagonal, RefinementOptions{});
     refined[ci].plane = refined[ci].plane.canonical();
   }, 1);
-  reportProgress(progress, "refine", 0.8);
-  // Selection order: support, then the candidate's coarse rank (deterministic, stable sort).
+  reportProgress(progress, "refine", 0.5);
+  // Distinct candidates: in order of support, then of the coarse rank (stable sort), those within
+  // kDuplicateAngle and kDuplicateOffset of a better-supported one merged into it.
   std::vector<std::size_t> order(refined.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&refined](std::size_t a, std::size_t b) {
     return refined[a].support > refined[b].support;
   });
   const double bestSupport = order.empty() ? 0.0 : refined[order.front()].support;
+  auto duplicateOf = [diagonal](const Plane& a, const Plane& b) {
+    return a.angleTo(b) < kDuplicateAngle && a.offsetDistanceTo(b) < kDuplicateOffset * diagonal;
+  };
+  std::vector<SymmetryPlane> distinct;
   for (std::size_t i : order) {
-    if (static_cast<int>(result.planes.size()) >= options.maxPlanes) break;
     const RefinedPlane& candidate = refined[i];
     if (candidate.support < options.minScoreFraction * bestSupport) continue;
     bool duplicate = false;
-    for (const SymmetryPlane& kept : result.planes) {
-      if (kept.plane.angleTo(candidate.plane) < kDuplicateAngle &&
-          kept.plane.offsetDistanceTo(candidate.plane) < kDuplicateOffset * diagonal) {
-        duplicate = true;
-        break;
-      }
-    }
+    for (const SymmetryPlane& kept : distinct) duplicate = duplicate || duplicateOf(kept.plane, candidate.plane);
     if (duplicate) continue;
     SymmetryPlane plane;
     plane.plane = candidate.plane;
-    plane.residual = candidate.residual;
     plane.support = candidate.support;
-    result.planes.push_back(std::move(plane));
+    distinct.push_back(std::move(plane));
   }
+  // Every distinct candidate refined against the surface itself towards exactness, with its
+  // symmetry error and strength (the ranking measure; surface_refinement.h, symmetry_error.h), in
+  // parallel; the strongest maxPlanes kept. Selecting by strength rather than by the ISP's
+  // support lets an exact symmetry through when an approximate one of equal support is beside it
+  // (issue 32) and still prefers the true planes of parts in a scene over scene-scale approximate
+  // ones (the reason selection is not by score: docs/detect.md).
+  const SurfaceProjection projection(mesh);
+  const SymmetryMeasure measure(queries, index, surface.faces, std::sqrt(surface.areaPerSample),
+                                projection, diagonal, SymmetryErrorOptions{});
+  std::vector<SurfaceRefinedPlane> exact(distinct.size());
+  parallelFor(distinct.size(), [&](std::size_t i) {
+    exact[i] = refineOnSurface(distinct[i].plane, measure, SurfaceRefinementOptions{});
+  }, 1);
+  for (std::size_t i = 0; i < distinct.size(); ++i) {
+    distinct[i].plane = exact[i].plane.canonical();
+    distinct[i].residual = exact[i].error.error / diagonal;
+    distinct[i].strength = exact[i].error.strength;
+  }
+  std::stable_sort(distinct.begin(), distinct.end(), [](const SymmetryPlane& a, const SymmetryPlane& b) {
+    return a.strength > b.strength;
+  });
+  for (SymmetryPlane& candidate : distinct) {
+    if (static_cast<int>(result.planes.size()) >= options.maxPlanes) break;
+    bool duplicate = false;
+    for (const SymmetryPlane& kept : result.planes) duplicate = duplicate || duplicateOf(kept.plane, candidate.plane);
+    if (!duplicate) result.planes.push_back(std::move(candidate));
+  }
+  reportProgress(progress, "refine", 0.9);
   // Scores at the finest grid (one direction per plane, evaluated in parallel).
   const SymmetryTransform& finest = *transforms.back();
   {
@@ -288,8 +323,10 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
       result.levels.push_back({sizes.back(), static_cast<int>(normals.size()), secondsSince(levelStart)});
     }
   }
-  // Best score first; ties by the canonical normal and offset, so the order never depends on timing.
+  // Strongest first (exact-aware), then by score; ties by the canonical normal and offset, so
+  // the order never depends on timing.
   std::sort(result.planes.begin(), result.planes.end(), [](const SymmetryPlane& a, const SymmetryPlane& b) {
+    if (a.strength != b.strength) return a.strength > b.strength;
     if (a.score != b.score) return a.score > b.score;
     const Vec3& na = a.plane.normal();
     const Vec3& nb = b.plane.normal();
@@ -310,6 +347,9 @@ DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& opti
   }, 1);
   reportProgress(progress, "support", 1.0);
   clock.lap("support");
+
+  // The planes in input coordinates.
+  for (SymmetryPlane& p : result.planes) p.plane = frame.planeToInput(p.plane).canonical();
   return result;
 }
 

@@ -40,6 +40,7 @@ std::vector<SymmetryPlane> parsePlanes(const nlohmann::json& doc, const std::str
     sp.score = number("score", 1.0);
     sp.support = number("support", 1.0);
     sp.residual = number("residual", 0.0);
+    sp.strength = number("strength", 1.0);
     planes.push_back(std::move(sp));
   }
   return planes;
@@ -74,6 +75,7 @@ nlohmann::json planesToJson(const std::vector<SymmetryPlane>& planes) {
     arr.push_back({{"normal", {n.x(), n.y(), n.z()}},
                    {"offset", p.plane.offset()},
                    {"score", p.score},
+                   {"strength", p.strength},
                    {"support", p.support},
                    {"residual", p.residual}});
   }

@@ -2,7 +2,9 @@
 
 #include "symremesh/core/errors.h"
 #include "symremesh/core/parallel.h"
+#include "symremesh/core/surface_mesh.h"
 #include "symremesh/pipeline/mesh_io.h"
+#include "symremesh/pipeline/repair.h"
 #include "shapes.h"
 #include "symmetry_shapes.h"
 #include "test_paths.h"
@@ -31,6 +33,43 @@ DetectOptions fastOptions() {
 }
 
 bool sanitized() { return std::getenv("SYMREMESH_SANITIZE") != nullptr; }
+
+// Exactly mirror-symmetric about x = 0 (vertex for vertex: the icosphere is, and r(u) is even in
+// u_x) except for a bump on the x > 0 side, and symmetric about y = 0 up to `asymmetry` u_y
+// (1 + u_z) in r(u) (the bump is even in u_y); the other bumps sit at the four images of two
+// centres under x -> -x, y -> -y. No other symmetry (the u_z terms break z = 0, the scales and
+// bumps the diagonals).
+IndexedMesh exactAndNearShape(double asymmetry, int levels) {
+  IndexedMesh m = test::icosphere(levels);
+  const Vec3 centres[] = {Vec3(0.5, 0.4, 0.77).normalized(), Vec3(0.3, 0.8, -0.5).normalized()};
+  for (Vec3& p : m.positions) {
+    const Vec3 u = p.normalized();
+    double r = 1.0 + 0.25 * u.z() + 0.2 * u.z() * u.z() * u.z();
+    for (int c = 0; c < 2; ++c) {
+      for (const double sx : {1.0, -1.0}) {
+        for (const double sy : {1.0, -1.0}) {
+          const Vec3 centre(sx * centres[c].x(), sy * centres[c].y(), centres[c].z());
+          r += (c == 0 ? 0.3 : 0.25) * std::exp(-(u - centre).squaredNorm() / (c == 0 ? 0.2 : 0.3));
+        }
+      }
+    }
+    r += asymmetry * u.y() * (1.0 + u.z());
+    r += 0.2 * std::exp(-(u - Vec3(0.8, 0.0, 0.6)).squaredNorm() / 0.03);
+    p = Vec3(0.8 * u.x(), 1.0 * u.y(), 1.25 * u.z()) * r;
+  }
+  return m;
+}
+
+// What the CLI gives detect for a file: the repaired mesh, faces along a Morton curve of its pose.
+IndexedMesh repaired(const IndexedMesh& soup) { return toIndexedMesh(repairMesh(soup).mesh); }
+
+// Angle and offset (fraction of the moved mesh's diagonal) between a plane and the moved image of
+// another.
+std::pair<double, double> moveError(const Plane& moved, const Plane& original, const test::RigidMotion& motion,
+                                    double originalDiagonal) {
+  const Plane image = motion.apply(original);
+  return {moved.angleTo(image), moved.offsetDistanceTo(image) / (motion.scale * originalDiagonal)};
+}
 
 TEST(Detect, ExactMirrorSymmetryUnderRigidMotionAndScale) {
   for (std::uint64_t seed : {1u, 2u}) {
@@ -84,8 +123,10 @@ TEST(Detect, ResultContract) {
     EXPECT_GE(p.residual, 0.0);
     ASSERT_EQ(p.faceSupport.size(), mesh.numFaces());
     for (float v : p.faceSupport) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+    EXPECT_GE(p.strength, 0.0);
+    EXPECT_LE(p.strength, 1.0);
     if (i > 0) {
-      EXPECT_GE(r.planes[i - 1].score, p.score);
+      EXPECT_GE(r.planes[i - 1].strength, p.strength);  // ranked by strength
     }
     for (std::size_t j = 0; j < i; ++j) {
       EXPECT_FALSE(r.planes[j].plane.angleTo(p.plane) < 1e-3 &&
@@ -178,21 +219,98 @@ TEST(Detect, RejectsBadInputAndOptions) {
   EXPECT_THROW(o.validate(), UsageError);
 }
 
-TEST(Detect, RealMeshTopPlaneMovesWithARigidMotion) {
-  SYMREMESH_REQUIRE_SHARED_MESH(path, "bunny-small.off");
-  const IndexedMesh mesh = readMeshFile(path);
-  const test::RigidMotion motion = test::randomRigidMotion(17, 0.3, 1.7);
-  const DetectOptions o = fastOptions();
-  const DetectResult r = detectSymmetries(mesh, o);
-  const DetectResult moved = detectSymmetries(test::transformed(mesh, motion), o);
-  ASSERT_FALSE(r.planes.empty());
-  ASSERT_FALSE(moved.planes.empty());
-  const Plane image = motion.apply(r.planes[0].plane);
-  double best = 1e9;
-  for (std::size_t i = 0; i < moved.planes.size() && i < 2; ++i) {
-    best = std::min(best, moved.planes[i].plane.angleTo(image));
+// Issue 32, order: a shape exactly symmetric about one plane but for a bump (support 0.95) and
+// symmetric about another up to 1.5e-4 of the diagonal everywhere (support 1, a higher score):
+// ranked by score or selected by support the approximate plane came first; ranked by strength
+// the exact one does, in any pose and face order, and it is the one kept when only one is asked for.
+TEST(Detect, ExactPlaneOutranksAStrongApproximateOne) {
+  const IndexedMesh shape = exactAndNearShape(2.4e-3, 5);
+  const Plane exact(Vec3::UnitX(), 0.0), near(Vec3::UnitY(), 0.0);
+  for (std::uint64_t seed : {0u, 1u}) {
+    const test::RigidMotion motion = seed == 0 ? test::RigidMotion{} : test::randomRigidMotion(seed, 1.0, 1.5);
+    const IndexedMesh mesh = test::reordered(test::transformed(shape, motion), 3 + seed);
+    const double diag = boundingBox(mesh.positions).diagonal();
+    const DetectResult r = detectSymmetries(mesh, DetectOptions{});
+    ASSERT_GE(r.planes.size(), 2u);
+    const SymmetryPlane& top = r.planes[0];
+    EXPECT_LT(top.plane.angleTo(motion.apply(exact)), 1e-5) << seed;  // exact at the exact bound
+    EXPECT_LT(top.plane.offsetDistanceTo(motion.apply(exact)), 1e-6 * diag) << seed;
+    EXPECT_GT(top.support, 0.9);
+    // The approximate plane is found too: better scored, at least as supported, off by 5e-5 ...
+    // 5e-4 of the diagonal.
+    const SymmetryPlane& second = r.planes[1];
+    EXPECT_LT(second.plane.angleTo(motion.apply(near)), 0.1 * kDegree) << seed;
+    EXPECT_GT(second.score, top.score);
+    EXPECT_GE(second.support, top.support);
+    EXPECT_GT(second.residual, 5e-5);
+    EXPECT_LT(second.residual, 5e-4);
+    EXPECT_LT(second.strength, top.strength);
+    DetectOptions one;
+    one.maxPlanes = 1;
+    const DetectResult single = detectSymmetries(mesh, one);
+    ASSERT_EQ(single.planes.size(), 1u);
+    EXPECT_LT(single.planes[0].plane.angleTo(motion.apply(exact)), 1e-5) << seed;
   }
-  EXPECT_LT(best, 0.5 * kDegree);
+}
+
+// Issue 32, pose: the top plane of an approximately symmetric shape (0.2 % normal noise) follows
+// a rigid motion with scaling, its faces listed in another order, within 0.1° and 0.1 % of the
+// diagonal, at grids 96, 128 and 160.
+TEST(Detect, TopPlaneMovesWithTheMeshAtEveryGrid) {
+  const IndexedMesh mesh =
+      test::withNormalNoise(test::mirrorTessellated(test::MirrorSymmetricShape(41), 4), 0.002, 8);
+  const double diag = boundingBox(mesh.positions).diagonal();
+  for (int grid : {96, 128, 160}) {
+    DetectOptions o;
+    o.gridSize = grid;
+    const DetectResult r = detectSymmetries(mesh, o);
+    ASSERT_FALSE(r.planes.empty());
+    for (std::uint64_t seed : {5u, 6u}) {
+      const test::RigidMotion motion = test::randomRigidMotion(seed, 2.0, 1.5);
+      const DetectResult moved = detectSymmetries(test::reordered(test::transformed(mesh, motion), seed), o);
+      ASSERT_FALSE(moved.planes.empty());
+      const auto [angle, offset] = moveError(moved.planes[0].plane, r.planes[0].plane, motion, diag);
+      EXPECT_LT(angle, 0.1 * kDegree) << grid << " " << seed;
+      EXPECT_LT(offset, 1e-3) << grid << " " << seed;
+    }
+  }
+}
+
+// The same on shared meshes, through the repair as the CLI does it: fandisk (partial planes across
+// flat faces, the flattest basins of the sweep) and homer. The full sweep (ten meshes, five
+// motions, three grids) is detect_benchmark --sections motions (docs/detect.md).
+TEST(Detect, RealMeshesTopPlaneMovesWithTheMesh) {
+  for (const char* name : {"fandisk.obj", "homer.obj"}) {
+    SYMREMESH_REQUIRE_SHARED_MESH(path, name);
+    const IndexedMesh soup = readMeshFile(path);
+    const IndexedMesh mesh = repaired(soup);
+    const double diag = boundingBox(mesh.positions).diagonal();
+    const DetectResult r = detectSymmetries(mesh, DetectOptions{});
+    ASSERT_FALSE(r.planes.empty());
+    const test::RigidMotion motion = test::randomRigidMotion(17, 0.5, 1.5);
+    const DetectResult moved = detectSymmetries(repaired(test::transformed(soup, motion)), DetectOptions{});
+    ASSERT_FALSE(moved.planes.empty());
+    const auto [angle, offset] = moveError(moved.planes[0].plane, r.planes[0].plane, motion, diag);
+    EXPECT_LT(angle, 0.1 * kDegree) << name;
+    EXPECT_LT(offset, 1e-3) << name;
+  }
+}
+
+// The paper's Figure 3 / 10: the bunny's four partial planes (ears, body, head, legs), the
+// body's left-right plane first; the others distinct, each mapping a tenth to a half of the
+// surface onto itself.
+TEST(Detect, BunnyHasFourPartialPlanes) {
+  SYMREMESH_REQUIRE_SHARED_MESH(path, "stanford-bunny.obj");
+  const IndexedMesh mesh = repaired(readMeshFile(path));
+  const DetectResult r = detectSymmetries(mesh, DetectOptions{});
+  ASSERT_EQ(r.planes.size(), 4u);
+  EXPECT_LT(r.planes[0].plane.angleTo(Plane(Vec3::UnitZ(), 0.0)), 2.0 * kDegree);  // the body
+  EXPECT_GT(r.planes[0].support, 0.4);
+  for (std::size_t i = 1; i < r.planes.size(); ++i) {
+    EXPECT_GT(r.planes[i].support, 0.1);
+    EXPECT_LT(r.planes[i].support, r.planes[0].support);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GT(r.planes[i].plane.angleTo(r.planes[j].plane), 10.0 * kDegree);
+  }
 }
 
 TEST(Detect, ShapeNetSoupsGivePlanes) {

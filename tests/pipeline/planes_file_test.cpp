@@ -16,6 +16,8 @@ TEST(PlanesFile, RoundTripAndExtraFields) {
   p.plane = Plane(Vec3(0, 2, 0), 4.0);  // normalised to (0,1,0), 2
   p.score = 0.9;
   p.support = 0.7;
+  p.strength = 0.4;
+  p.residual = 1e-3;
   nlohmann::json doc = {{"planes", planesToJson({p})}, {"version", 1}};
   doc["planes"][0]["extra"] = "kept";
   writeTextFileAtomically(dir + "/p.json", doc.dump());
@@ -24,6 +26,22 @@ TEST(PlanesFile, RoundTripAndExtraFields) {
   EXPECT_NEAR(planes[0].plane.normal().y(), 1.0, 1e-15);
   EXPECT_NEAR(planes[0].plane.offset(), 2.0, 1e-15);
   EXPECT_DOUBLE_EQ(planes[0].score, 0.9);
+  EXPECT_DOUBLE_EQ(planes[0].support, 0.7);
+  EXPECT_DOUBLE_EQ(planes[0].strength, 0.4);
+  EXPECT_DOUBLE_EQ(planes[0].residual, 1e-3);
+  std::filesystem::remove_all(dir);
+}
+
+// Files written before the strength existed (or by hand) read with the documented defaults.
+TEST(PlanesFile, OptionalFieldsDefault) {
+  const std::string dir = test::makeTempDir("planesdefaults");
+  writeTextFileAtomically(dir + "/p.json", "{\"planes\": [{\"normal\": [1, 0, 0], \"offset\": 0.5}]}");
+  const auto planes = readPlanesFile(dir + "/p.json");
+  ASSERT_EQ(planes.size(), 1u);
+  EXPECT_DOUBLE_EQ(planes[0].score, 1.0);
+  EXPECT_DOUBLE_EQ(planes[0].strength, 1.0);
+  EXPECT_DOUBLE_EQ(planes[0].support, 1.0);
+  EXPECT_DOUBLE_EQ(planes[0].residual, 0.0);
   std::filesystem::remove_all(dir);
 }
 

@@ -1,6 +1,8 @@
 // detect: the planar reflective symmetry transform of a mesh and its principal planes.
-// One call for the common case; the stages live in their own file pairs (grid_function,
-// symmetry_transform, principal_planes, plane_refinement, plane_support).
+// One call for the common case; the stages live in their own file pairs (principal_frame,
+// surface_sampling, grid_function, symmetry_transform, principal_planes, plane_refinement,
+// surface_refinement, symmetry_error, plane_support). The result depends on the surface alone:
+// a rigidly moved, scaled or reordered copy of a mesh gives the moved planes (docs/detect.md).
 // Paper: Podolak et al. 2006 (PRST) as used by Golovinskiy et al. 2007 §3.1; REFERENCE.md §1.
 #pragma once
 
@@ -26,7 +28,8 @@ struct DetectOptions {
   int candidatesPerPlane = 3;     // coarse maxima followed per requested plane (1 ... 16)
   double sigmaVoxels = 2.0;       // Gaussian of the grid function, voxels of each level (0.5 ... 8)
   int surfaceSamples = 40000;     // area-uniform samples for ISP and support (1000 ... 10^7)
-  double minScoreFraction = 0.25; // drop planes scoring below this fraction of the best (0 ... 1)
+  double minScoreFraction = 0.25; // drop maxima scoring below this fraction of the best, and
+                                  // candidates supported below it of the best (0 ... 1)
 
   // Throws UsageError naming the offending field.
   void validate() const;
@@ -51,13 +54,15 @@ struct TransformLevelStats {
 };
 
 struct DetectResult {
-  std::vector<SymmetryPlane> planes;  // sorted by score, best first; faceSupport filled
+  std::vector<SymmetryPlane> planes;  // sorted by strength, strongest first; faceSupport filled
   std::vector<StageTiming> timings;   // voxelise, transform, maxima, refine, support
   std::vector<TransformLevelStats> levels;  // coarse first
   TransformDump transform;            // filled when DetectOptions::keepTransform
 };
 
-// Detects the principal symmetry planes of `mesh` (any triangle mesh; soups are fine).
+// Detects the principal symmetry planes of `mesh` (any triangle mesh; soups are fine). Each
+// plane's residual is its symmetry error as a fraction of the diagonal of the mesh's bounding box
+// in its principal frame (the same in every pose), strength the ranking measure (symmetry_error.h).
 // Throws InputError for an empty mesh or one with zero area.
 DetectResult detectSymmetries(const IndexedMesh& mesh, const DetectOptions& options,
                               const ProgressCallback& progress = {});

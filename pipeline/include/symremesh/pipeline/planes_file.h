@@ -1,7 +1,8 @@
 // The planes file: the contract between detect and remesh, and part of the user interface
 // (docs/planes-file.md). {"planes": [{"normal": [nx, ny, nz], "offset": d, "score": s,
-// "support": f, "residual": r, ...}], ...}: unit normal, the plane {x : n·x = d} in the input
-// mesh's coordinates, sorted by score; extra fields are allowed and ignored on reading.
+// "strength": g, "support": f, "residual": r, ...}], ...}: unit normal, the plane {x : n·x = d}
+// in the input mesh's coordinates, sorted by strength (detect's ranking measure); extra fields
+// are allowed and ignored on reading.
 #pragma once
 
 #include "symremesh/core/plane.h"
@@ -20,7 +21,7 @@ std::vector<SymmetryPlane> readPlanesFile(const std::string& path);
 // Parses a planes document (the `path` only names it in messages).
 std::vector<SymmetryPlane> parsePlanes(const nlohmann::json& doc, const std::string& path);
 
-// The JSON array of planes (normal, offset, score, support, residual).
+// The JSON array of planes (normal, offset, score, strength, support, residual).
 nlohmann::json planesToJson(const std::vector<SymmetryPlane>& planes);
 
 // Parses "nx,ny,nz,d" as given to --plane; throws UsageError.

@@ -42,6 +42,7 @@ struct SymmetryPlane {
   double score = 1.0;     // symmetry transform value S(n, d) in [0, 1]
   double support = 1.0;   // fraction of the surface area the reflection maps onto the surface
   double residual = 0.0;  // RMS ISP residual of the supported samples, fraction of the bbox diagonal
+  double strength = 1.0;  // detect's ranking measure: support graded by exactness, in [0, support]
   // Per-face support in [0, 1] for the faces of the mesh detect ran on (empty when unknown).
   std::vector<float> faceSupport;
 };
