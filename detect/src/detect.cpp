@@ -339,9 +339,10 @@ DetectResult detectSymmetries(const IndexedMesh& input, const DetectOptions& opt
   clock.lap("refine");
 
   // Phase 5 (support): per-face and total support of the kept planes.
+  const SupportMeasure supportMeasure(mesh, surface, index, queries, diagonal, SupportOptions{});
   parallelFor(result.planes.size(), [&](std::size_t i) {
     SymmetryPlane& plane = result.planes[i];
-    PlaneSupport s = measureSupport(mesh, plane.plane, surface, index, diagonal, SupportOptions{});
+    PlaneSupport s = supportMeasure.measure(plane.plane);
     plane.support = s.support;
     plane.faceSupport = std::move(s.faceSupport);
   }, 1);

@@ -165,13 +165,31 @@ RefinedPlane refinePlane(const Plane& initial, const SurfaceSamples& queries,
   // Residual and support of the final plane: a query is supported when its reflection lies within
   // finalBound of a sample and within supportBound of that sample's tangent plane, with agreeing
   // normals (the criterion of plane_support); the residual is the RMS point-to-plane distance.
+  // The matches are walked from the last round's (the plane moved by one step since); queries
+  // known to be farther than finalBound are not searched.
   for (std::size_t i = 0; i < n; ++i) reflected[i] = plane.reflectPoint(queries.points[i]);
-  index.nearest(reflected, finalBound, match, distance);
+  active.clear();
+  activeReflected.clear();
+  activeMatch.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (clearance[i] >= finalBound) {
+      match[i] = -1;
+      continue;
+    }
+    active.push_back(i);
+    activeReflected.push_back(reflected[i]);
+    activeMatch.push_back(match[i]);
+  }
+  index.nearestFrom(activeReflected, finalBound, activeMatch, activeDistance);
+  for (std::size_t a = 0; a < active.size(); ++a) {
+    match[active[a]] = activeMatch[a];
+    distance[active[a]] = activeDistance[a];
+  }
   const double supportBound = options.supportBound * diagonal;
   double sum2 = 0.0;
   std::size_t supported = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (match[i] < 0) continue;
+    if (match[i] < 0 || distance[i] > finalBound) continue;
     const Vec3& nq = targetNormals[match[i]];
     const double normalDistance = std::abs(nq.dot(reflected[i] - index.point(match[i])));
     if (normalDistance >= supportBound) continue;

@@ -1,8 +1,10 @@
 #include "symremesh/detect/plane_support.h"
 
 #include "symremesh/core/errors.h"
+#include "test_paths.h"
 #include "shapes.h"
 #include "symmetry_shapes.h"
+#include "symremesh/pipeline/mesh_io.h"
 
 #include <gtest/gtest.h>
 
@@ -40,6 +42,30 @@ TEST(PlaneSupport, FullForTheMirrorPlanePartialForHalfASymmetricScene) {
   for (std::size_t f = 0; f < scene.numFaces(); ++f) (f < a.numFaces() ? onA : onB) += part.faceSupport[f];
   EXPECT_GT(onA / a.numFaces(), 0.9);
   EXPECT_LT(onB / (scene.numFaces() - a.numFaces()), 0.1);
+}
+
+// The seeded walks of SupportMeasure give measureSupport's answer on almost every face, for an
+// exact plane and for the bunny's partial planes (most reflections far from the surface).
+TEST(PlaneSupport, SupportMeasureAgreesWithTheTree) {
+  auto compare = [](const IndexedMesh& mesh, const std::vector<Plane>& planes) {
+    const SurfaceSamples samples = sampleSurface(mesh, 40000, 1), seeds = sampleSurface(mesh, 5000, 2);
+    const NearestSampleIndex index(samples.points);
+    const double diag = boundingBox(mesh.positions).diagonal();
+    const SupportMeasure fast(mesh, samples, index, seeds, diag, {});
+    for (const Plane& plane : planes) {
+      const PlaneSupport tree = measureSupport(mesh, plane, samples, index, diag, {});
+      const PlaneSupport walked = fast.measure(plane);
+      std::size_t same = 0;
+      for (std::size_t f = 0; f < mesh.numFaces(); ++f) same += tree.faceSupport[f] == walked.faceSupport[f];
+      EXPECT_GE(same, mesh.numFaces() * 99 / 100);
+      EXPECT_NEAR(walked.support, tree.support, 0.005);
+    }
+  };
+  compare(test::mirrorTessellated(test::MirrorSymmetricShape(5), 4), {test::MirrorSymmetricShape::symmetryPlane()});
+  const std::string bunny = test::sharedMesh("stanford-bunny.obj");
+  if (!bunny.empty()) {
+    compare(readMeshFile(bunny), {Plane(Vec3(0.015, 0.002, 1.0), 0.0116), Plane(Vec3(0.577, 0.689, 0.437), 0.058)});
+  }
 }
 
 TEST(PlaneSupport, ValidateRejectsBadOptions) {

@@ -33,4 +33,28 @@ PlaneSupport measureSupport(const IndexedMesh& mesh, const Plane& plane,
                             const SurfaceSamples& samples, const NearestSampleIndex& index,
                             double diagonal, const SupportOptions& options);
 
+// The same measure for many planes of one mesh, about 5 times cheaper per plane: only the
+// reflections of `seeds` (a few thousand points on the surface) are searched in the tree; every
+// test point walks (NearestSampleIndex::nearestFrom) from the answer for its nearest seed, which
+// is plane-independent and found once. A walk can end at a sample nearest only among its
+// neighbours, so a few faces differ from measureSupport (tested: 99 % of the faces equal).
+class SupportMeasure {
+ public:
+  // Keeps references to all four; throws UsageError for invalid options.
+  SupportMeasure(const IndexedMesh& mesh, const SurfaceSamples& samples, const NearestSampleIndex& index,
+                 const SurfaceSamples& seeds, double diagonal, const SupportOptions& options);
+  PlaneSupport measure(const Plane& plane) const;
+
+ private:
+  const IndexedMesh& mesh_;
+  const SurfaceSamples& samples_;
+  const NearestSampleIndex& index_;
+  const SurfaceSamples& seeds_;
+  double diagonal_;
+  SupportOptions options_;
+  std::vector<Vec3> points_, normals_;  // test points: the samples, then the face centroids
+  std::vector<unsigned char> usable_;
+  std::vector<int> seedOf_;             // per test point: its nearest seed
+};
+
 }  // namespace symremesh
