@@ -140,6 +140,32 @@ SurfaceProjection::Closest SurfaceProjection::closest(const Vec3& p, int start) 
     best = next;
     w = nextW;
   }
+  // On an edge or a corner the faces around it are equally near; which one the walk reached
+  // depends on the order of the faces, so the one facing p best (largest |n . (p - c)|) is
+  // returned: its normal does not depend on how the mesh is listed.
+  if (!(w[0] > 0.0 && w[1] > 0.0 && w[2] > 0.0)) {
+    const Vec3 away = p - best.point;
+    const double tolerance = best.squaredDistance * 1e-12 + 1e-300;
+    double facing = std::abs(normals_[best.face].dot(away));
+    int chosen = best.face;
+    for (int k = 0; k < 3; ++k) {
+      if (!(w[k] > 0.0)) continue;
+      const int id = vertexIds_[best.face][k];
+      for (int r = ringStart_[id]; r < ringStart_[id + 1]; ++r) {
+        const int g = ringFaces_[r];
+        if (g == chosen) continue;
+        Vec3 gw;
+        const Closest candidate = measure(p, g, gw);
+        if (candidate.squaredDistance > best.squaredDistance + tolerance) continue;
+        const double f = std::abs(normals_[g].dot(away));
+        if (f > facing) {
+          facing = f;
+          chosen = g;
+        }
+      }
+    }
+    best.face = chosen;
+  }
   return best;
 }
 
