@@ -128,16 +128,7 @@ void NearestSampleIndex::nearestFrom(const std::vector<Vec3>& queries, double ma
         const double d = (points_[other] - q).squaredNorm();
         if (d < best) best = d, next = other;
       }
-      if (next == j) {
-        // A local minimum among the neighbours: look one ring further before stopping.
-        for (int other : graph_[j]) {
-          for (int second : graph_[other]) {
-            const double d = (points_[second] - q).squaredNorm();
-            if (d < best) best = d, next = second;
-          }
-        }
-        if (next == j) break;
-      }
+      if (next == j) break;
       j = next;
     }
     index[i] = j;

@@ -140,14 +140,15 @@ PlaneSupport SupportMeasure::measure(const Plane& plane) const {
   if (numFaces == 0 || index_.size() == 0) return {0.0, std::vector<float>(numFaces, 0.0f)};
   const double bound = options_.distanceBound * diagonal_;
   const double reach = reachOf(samples_, bound);
-  // Phase 1: the seeds' reflections in the tree (as far as the diagonal: a far reflection's
-  // nearest sample is still a start), then every test point's reflection walked from the answer
-  // for its seed (the tree within reach for those whose seed found nothing).
+  // Phase 1: the seeds' reflections in the tree (as far as four reaches: a reflection that far
+  // from the surface starts walks that end beyond reach anyway), then every test point's
+  // reflection walked from the answer for its seed (the tree within reach, which rejects far
+  // points quickly, for those whose seed found nothing).
   std::vector<Vec3> seedReflected(seeds_.points.size());
   for (std::size_t q = 0; q < seeds_.points.size(); ++q) seedReflected[q] = plane.reflectPoint(seeds_.points[q]);
   std::vector<int> seedMatch;
   std::vector<double> seedDistance;
-  index_.nearest(seedReflected, diagonal_, seedMatch, seedDistance);
+  index_.nearest(seedReflected, 4.0 * reach, seedMatch, seedDistance);
   std::vector<Vec3> reflected(points_.size());
   std::vector<int> match(points_.size(), -1);
   parallelFor(points_.size(), [&](std::size_t i) {

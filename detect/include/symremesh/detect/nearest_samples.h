@@ -31,12 +31,13 @@ class NearestSampleIndex {
                std::vector<double>& distance) const;
 
   // For queries that moved a little since `index` was filled for them: where index[i] >= 0, a
-  // walk from that point to a nearer neighbour (among its kGraphNeighbours nearest points, then
-  // theirs before stopping) while there is one, about 15 times cheaper than the tree. The walk's
-  // end is returned whatever its distance (the caller compares it with its bound, and starts from
-  // it next time); it can be a point that is nearest only around it (measured on the bunny's ISP
-  // queries after a plane step: 4 of 3005 answers). Where index[i] < 0 the tree answers within
-  // maxDistance (-1 when none). The neighbour graph is built on the first call.
+  // walk from that point to a nearer neighbour (among its kGraphNeighbours nearest points) while
+  // there is one, about 15 times cheaper than the tree. The walk's end is returned whatever its
+  // distance (the caller compares it with its bound, and starts from it next time); it can be a
+  // point that is nearest only among its neighbours (measured on the bunny's ISP queries after a
+  // plane step: 17 of 3005 answers; looking one ring further made it 4 but cost a quarter of
+  // detect's time). Where index[i] < 0 the tree answers within maxDistance (-1 when none). The
+  // neighbour graph is built on the first call.
   void nearestFrom(const std::vector<Vec3>& queries, double maxDistance, std::vector<int>& index,
                    std::vector<double>& distance) const;
   static constexpr int kGraphNeighbours = 10;
