@@ -24,7 +24,7 @@ struct DetectOptions {
   // directions around the candidates at doubling grid sizes up to gridSize.
   int coarseGridSize = 64;        // grid of the full-hemisphere level (24 ... gridSize)
   int coarseDirections = 1000;    // directions of that level, a Fibonacci hemisphere (16 ... 100000)
-  int coarseLineStride = 2;       // that level integrates every k-th line in each cross axis (1 ... 4)
+  int coarseLineStride = 3;       // that level integrates every k-th line in each cross axis (1 ... 4)
   int candidatesPerPlane = 3;     // coarse maxima followed per requested plane (1 ... 16)
   double sigmaVoxels = 2.0;       // Gaussian of the grid function, voxels of each level (0.5 ... 8)
   int surfaceSamples = 40000;     // area-uniform samples for ISP and support (1000 ... 10^7)
