@@ -1,15 +1,23 @@
-// detect_benchmark: measures the detect stage against the targets of issue 3 (docs/detect.md).
+// detect_benchmark: measures the detect stage against the targets of issues 3 and 32 (docs/detect.md).
 //   detect_benchmark [--mesh FILE] [--grids 32,64,128,256] [--repeats R] [--seeds S] [--threads T]
-//                    [--sections timing,sweep,accuracy,real,shapenet]
+//                    [--sections timing,sweep,accuracy,real,motions,planted,shapenet]
+//                    [--motions M] [--only NAME]
 // timing    whole detect on --mesh (default: the shared Stanford bunny) at grid 128: median time per
 //           stage, per level and per direction, over R runs
 // sweep     grid 32 ... 256 on exactly symmetric procedural meshes: time and accuracy of the top plane
 // accuracy  the procedural targets (exact, 0.2 % noise, differently tessellated halves, two parts)
 // real      the shared real meshes: top planes under a random rigid motion of the input
+// motions   issue 32: the shared meshes with a symmetry, repaired like the CLI, in M random poses
+//           (scale 1.5) at each of --grids (96,128,160 in docs/detect.md): worst angle and offset
+//           of the top plane against the moved top plane of the file's pose, median detection time
+// planted   issue 32: each shared mesh made exactly symmetric about a plane perpendicular to its
+//           natural top plane: the planted plane must rank first
 // shapenet  every ShapeNet soup: no crash, number of planes, time
 #include "symremesh/core/parallel.h"
 #include "symremesh/detect/detect.h"
 #include "symremesh/pipeline/mesh_io.h"
+#include "symremesh/pipeline/repair.h"
+#include "symremesh/core/surface_mesh.h"
 #include "shapes.h"
 #include "symmetry_shapes.h"
 
@@ -19,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <map>
@@ -222,6 +231,145 @@ void realSection(const std::string& dir) {
   }
 }
 
+
+// What the CLI gives detect for a file in some pose: the repaired mesh (the repair reorders faces
+// along a Morton curve of the pose, so the surface samples differ from pose to pose).
+IndexedMesh repairedIndexed(const IndexedMesh& soup) { return toIndexedMesh(repairMesh(soup).mesh); }
+
+// The motion sweep of issue 32: on every shared mesh with a symmetry, the top plane of the
+// repaired mesh in `motions` random poses (rotation, translation, scale 1.5) against the image of
+// the top plane in the file's own pose, at every grid; worst angle and offset over poses x grids.
+void motionsSection(const std::string& dir, const std::vector<int>& grids, int motions,
+                    const std::string& only) {
+  std::printf("== motions: top plane in %d random poses (scale 1.5) vs the moved top plane of the\n"
+              "   file's pose, repaired like the CLI, grids", motions);
+  for (int g : grids) std::printf(" %d", g);
+  std::printf(" ==\n");
+  const std::vector<std::string> names = {"stanford-bunny.obj", "igea.ply", "nefertiti.obj",
+                                          "max-planck-decimated.obj", "spot.obj", "cow.obj",
+                                          "cheburashka.obj", "homer.obj", "face.obj", "fandisk.obj"};
+  std::printf("  %-26s %8s %10s %12s %10s %12s\n", "mesh", "faces", "worst °", "worst off %",
+              "median s", "cross-grid °");
+  std::vector<double> allAngles, allOffsets;
+  for (const std::string& name : names) {
+    if (!only.empty() && name.find(only) == std::string::npos) continue;
+    const std::string path = dir + "/" + name;
+    if (!std::filesystem::exists(path)) continue;
+    const IndexedMesh soup = readMeshFile(path);
+    std::vector<test::RigidMotion> poses(1);  // the identity first
+    for (int k = 0; k < motions; ++k) poses.push_back(test::randomRigidMotion(9100 + k, 0.5, 1.5));
+    std::vector<IndexedMesh> meshes;
+    for (const test::RigidMotion& m : poses) meshes.push_back(repairedIndexed(test::transformed(soup, m)));
+    const double diag = diagonalOf(meshes.front());
+    double worstAngle = 0.0, worstOffset = 0.0, crossGrid = 0.0;
+    std::vector<double> times;
+    std::vector<Plane> references;
+    for (int grid : grids) {
+      DetectOptions options;
+      options.gridSize = grid;
+      std::vector<Plane> tops;
+      DetectResult identity;
+      for (std::size_t k = 0; k < poses.size(); ++k) {
+        const auto start = std::chrono::steady_clock::now();
+        const DetectResult r = detectSymmetries(meshes[k], options);
+        times.push_back(seconds(start));
+        tops.push_back(r.planes.empty() ? Plane() : r.planes.front().plane);
+        if (k == 0) identity = r;
+        if (std::getenv("SYMREMESH_DEBUG_DETECT")) {
+          for (std::size_t i = 0; i < r.planes.size(); ++i) {
+            const SymmetryPlane& p = r.planes[i];
+            // Which plane of the file's pose this is.
+            int same = -1;
+            double sameAngle = 1e9;
+            for (std::size_t j = 0; j < identity.planes.size(); ++j) {
+              const double a = p.plane.angleTo(poses[k].apply(identity.planes[j].plane)) / kDegree;
+              if (a < sameAngle) sameAngle = a, same = static_cast<int>(j);
+            }
+            std::printf("    grid %d pose %zu plane %zu: strength %.4f score %.4f support %.3f residual %.2e"
+                        " ~ plane %d at %.3f°\n", grid, k, i, p.strength, p.score, p.support, p.residual,
+                        same, sameAngle);
+          }
+        }
+      }
+      for (std::size_t k = 1; k < poses.size(); ++k) {
+        const Plane image = poses[k].apply(tops.front());
+        worstAngle = std::max(worstAngle, tops[k].angleTo(image) / kDegree);
+        worstOffset = std::max(worstOffset, tops[k].offsetDistanceTo(image) / (diag * poses[k].scale));
+        if (std::getenv("SYMREMESH_DEBUG_DETECT")) {
+          std::printf("    grid %d pose %zu: %.4f° %.4f %%\n", grid, k, tops[k].angleTo(image) / kDegree,
+                      100 * tops[k].offsetDistanceTo(image) / (diag * poses[k].scale));
+        }
+      }
+      references.push_back(tops.front());
+    }
+    for (const Plane& p : references) crossGrid = std::max(crossGrid, p.angleTo(references.front()) / kDegree);
+    allAngles.push_back(worstAngle);
+    allOffsets.push_back(worstOffset);
+    std::printf("  %-26s %8zu %10.1e %12.1e %10.3f %12.4f\n", name.c_str(), meshes.front().numFaces(),
+                worstAngle, 100 * worstOffset, median(times), crossGrid);
+    std::fflush(stdout);
+  }
+  std::printf("  worst over all meshes: %.1e°, %.1e %% of the diagonal\n", maxOf(allAngles),
+              100 * maxOf(allOffsets));
+}
+
+// Issue 32's first measurement on the shared meshes: each made exactly mirror-symmetric about a
+// planted plane Q (the faces on one side of Q through the area centroid, and their mirror images:
+// symmetry error ~1e-16) perpendicular to its own top plane P, which it keeps as a weaker,
+// approximate symmetry. Q must come first.
+void plantedSection(const std::string& dir) {
+  std::printf("== planted: an exact plane Q perpendicular to the natural top plane P, grid 128 ==\n");
+  std::printf("  %-26s %8s %14s %14s %14s %14s\n", "mesh", "faces", "Q rank/angle", "Q strength",
+              "P rank/angle", "P strength");
+  const std::vector<std::string> names = {"stanford-bunny.obj", "igea.ply", "nefertiti.obj",
+                                          "max-planck-decimated.obj", "spot.obj", "cow.obj",
+                                          "cheburashka.obj", "homer.obj", "face.obj", "fandisk.obj"};
+  int first = 0, total = 0;
+  for (const std::string& name : names) {
+    const std::string path = dir + "/" + name;
+    if (!std::filesystem::exists(path)) continue;
+    const IndexedMesh mesh = repairedIndexed(readMeshFile(path));
+    const DetectResult natural = detectSymmetries(mesh, DetectOptions{});
+    if (natural.planes.empty()) continue;
+    const Plane p = natural.planes.front().plane;
+    // Q: perpendicular to P, through the area centroid, along the bbox axis least aligned with P.
+    double area = 0.0;
+    Vec3 centroid = Vec3::Zero();
+    for (std::size_t f = 0; f < mesh.numFaces(); ++f) {
+      const auto& t = mesh.triangles[f];
+      const double a = triangleArea(mesh, f);
+      area += a;
+      centroid += a * (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+    }
+    centroid /= area;
+    Eigen::Index axis = 0;
+    p.normal().cwiseAbs().minCoeff(&axis);
+    const Vec3 qn = p.normal().cross(Vec3::Unit(axis)).normalized();
+    const Plane q(qn, qn.dot(centroid));
+    IndexedMesh planted;
+    for (const auto& t : mesh.triangles) {
+      const Vec3 c = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+      if (q.signedDistance(c) < 0.0) continue;
+      const int base = static_cast<int>(planted.positions.size());
+      for (int k = 0; k < 3; ++k) planted.positions.push_back(mesh.positions[t[k]]);
+      for (int k = 0; k < 3; ++k) planted.positions.push_back(q.reflectPoint(mesh.positions[t[k]]));
+      planted.triangles.push_back({base, base + 1, base + 2});
+      planted.triangles.push_back({base + 3, base + 5, base + 4});  // reversed: outward again
+    }
+    const IndexedMesh exact = repairedIndexed(planted);
+    const DetectResult r = detectSymmetries(exact, DetectOptions{});
+    const double diag = diagonalOf(exact);
+    const PlaneError eq = errorAgainst(r, q, diag, 4), ep = errorAgainst(r, p, diag, 4);
+    auto strengthOf = [&r](int rank) { return rank >= 0 ? r.planes[rank].strength : 0.0; };
+    std::printf("  %-26s %8zu %6d %7.4f° %14.4f %6d %7.4f° %14.4f\n", name.c_str(), exact.numFaces(), eq.rank,
+                eq.angleDeg, strengthOf(eq.rank), ep.rank, ep.angleDeg, strengthOf(ep.rank));
+    std::fflush(stdout);
+    ++total;
+    first += eq.rank == 0 && eq.angleDeg < 0.01 ? 1 : 0;
+  }
+  std::printf("  the planted exact plane first (within 0.01°) on %d of %d meshes\n", first, total);
+}
+
 void shapenetSection(const std::string& dir) {
   std::printf("== ShapeNet soups at grid 128 ==\n");
   std::vector<std::string> files;
@@ -258,7 +406,8 @@ int main(int argc, char** argv) {
   std::string mesh = shared + "/stanford-bunny.obj";
   std::vector<int> grids = {32, 64, 128, 256};
   std::string sections = "timing,sweep,accuracy,real,shapenet";
-  int repeats = 5, seeds = 5, threads = 0;
+  int repeats = 5, seeds = 5, threads = 0, motions = 5;
+  std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--mesh") mesh = value;
@@ -267,6 +416,8 @@ int main(int argc, char** argv) {
     else if (key == "--seeds") seeds = std::stoi(value);
     else if (key == "--threads") threads = std::stoi(value);
     else if (key == "--sections") sections = value;
+    else if (key == "--motions") motions = std::stoi(value);
+    else if (key == "--only") only = value;
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
@@ -278,6 +429,8 @@ int main(int argc, char** argv) {
   if (want("sweep")) sweepSection(grids, seeds);
   if (want("accuracy")) accuracySection(seeds);
   if (want("real")) realSection(shared);
+  if (want("motions")) motionsSection(shared, grids, motions, only);
+  if (want("planted")) plantedSection(shared);
   if (want("shapenet")) shapenetSection(shared + "/shapenet");
   return 0;
 }
