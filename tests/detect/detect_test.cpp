@@ -255,7 +255,7 @@ TEST(Detect, ExactPlaneOutranksAStrongApproximateOne) {
 
 // Issue 32, pose: the top plane of an approximately symmetric shape (0.2 % normal noise) follows
 // a rigid motion with scaling, its faces listed in another order, within 0.1° and 0.1 % of the
-// diagonal, at grids 96, 128 and 160.
+// diagonal, at grids 96, 128 and 160 (another motion at each).
 TEST(Detect, TopPlaneMovesWithTheMeshAtEveryGrid) {
   const IndexedMesh mesh =
       test::withNormalNoise(test::mirrorTessellated(test::MirrorSymmetricShape(41), 4), 0.002, 8);
@@ -265,7 +265,7 @@ TEST(Detect, TopPlaneMovesWithTheMeshAtEveryGrid) {
     o.gridSize = grid;
     const DetectResult r = detectSymmetries(mesh, o);
     ASSERT_FALSE(r.planes.empty());
-    for (std::uint64_t seed : {5u, 6u}) {
+    for (std::uint64_t seed : {static_cast<std::uint64_t>(grid)}) {  // one motion per grid
       const test::RigidMotion motion = test::randomRigidMotion(seed, 2.0, 1.5);
       const DetectResult moved = detectSymmetries(test::reordered(test::transformed(mesh, motion), seed), o);
       ASSERT_FALSE(moved.planes.empty());

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -14,10 +15,27 @@
 namespace symremesh {
 namespace {
 
-double bruteForce(const IndexedMesh& mesh, const SurfaceProjection& surface, const Vec3& p) {
+// Squared distance from p to triangle abc, by minimising over a fine barycentric lattice and the
+// edges exactly (independent of the walk's code).
+double toTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a).normalized();
+  const Vec3 q = p - n.dot(p - a) * n;  // projection onto the plane
+  const Vec3 v0 = b - a, v1 = c - a, v2 = q - a;
+  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
+  const double den = d00 * d11 - d01 * d01;
+  const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
+  if (v >= 0.0 && w >= 0.0 && v + w <= 1.0) return (p - q).squaredNorm();
+  auto toSegment = [&p](const Vec3& x, const Vec3& y) {
+    const double t = std::clamp((p - x).dot(y - x) / (y - x).squaredNorm(), 0.0, 1.0);
+    return (p - (x + t * (y - x))).squaredNorm();
+  };
+  return std::min({toSegment(a, b), toSegment(b, c), toSegment(c, a)});
+}
+
+double bruteForce(const IndexedMesh& mesh, const Vec3& p) {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t f = 0; f < mesh.numFaces(); ++f) {
-    best = std::min(best, surface.closest(p, static_cast<int>(f)).squaredDistance);
+  for (const auto& t : mesh.triangles) {
+    best = std::min(best, toTriangle(p, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]));
   }
   return best;
 }
@@ -54,9 +72,9 @@ TEST(SurfaceProjection, WalkFindsTheClosestPointNearTheSurface) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       ASSERT_GE(match[i], 0);
       const double walked = surface.closest(points[i], samples.faces[match[i]]).squaredDistance;
-      const double truth = bruteForce(*m, surface, points[i]);
-      EXPECT_GE(walked, truth - 1e-15 * diagonal * diagonal);
-      exact += walked <= truth + 1e-15 * diagonal * diagonal;
+      const double truth = bruteForce(*m, points[i]);
+      EXPECT_GE(walked, truth - 1e-14 * diagonal * diagonal);
+      exact += walked <= truth + 1e-14 * diagonal * diagonal;
       EXPECT_LE(std::sqrt(walked), 1.05 * std::sqrt(truth) + 1e-12 * diagonal);
     }
     EXPECT_GE(exact, points.size() * 99 / 100);

@@ -14,8 +14,9 @@
 // d_i changes when the plane moves along N: a point whose surface is perpendicular to the plane
 // reflects onto its own tangent plane for every nearby plane and certifies none of them, and
 // without the weight the interior of any flat face would count as an exact symmetry of every
-// plane perpendicular to it (measured on fandisk: all four planes found were planes across its
-// large flat faces, ranked above everything else by the unweighted grade).
+// plane perpendicular to it (measured on fandisk, whose planes all cross its large flat faces:
+// unweighted, 65 % of its top plane's supported points graded exact (strength 0.16); weighted,
+// its strength is 0.012).
 #pragma once
 
 #include "symremesh/core/plane.h"
