@@ -1,9 +1,11 @@
 // ISP refinement (REFERENCE.md §1). Each round: (1) reflect the query samples in the current plane
-// and find their nearest target samples; (2) robust weights: Tukey's biweight of the match distance
-// with bound tau, zero when the reflected normal disagrees with the matched one (partial
-// symmetries: only the matched part of the surface steers the plane); (3) a Gauss-Newton step of
-// the point-to-plane energy; (4) shrink tau towards its final value. Converged when tau is final and the plane moves less than
-// the tolerances. All sums are serial over the query order: identical for any thread count.
+// and find their nearest target samples (the tree in the first round, then walks from the last
+// match; queries known to be farther than tau are skipped); (2) robust weights: Tukey's biweight
+// of the match distance with bound tau, zero when the reflected normal disagrees with the matched
+// one (partial symmetries: only the matched part of the surface steers the plane); (3) a
+// Gauss-Newton step of the point-to-plane energy; (4) shrink tau towards its final value.
+// Converged when tau is final and the plane moves less than the tolerances. All sums are serial
+// over the query order: identical for any thread count.
 #include "symremesh/detect/plane_refinement.h"
 
 #include "symremesh/core/errors.h"
