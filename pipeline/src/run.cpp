@@ -190,7 +190,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   reportProgress(progress, "repair", 0.0);
   RepairResult repaired = [&] {
     try {
-      return repairMesh(soup, o.repair);
+      RepairResult r = repairMesh(soup, o.repair);
+      if (o.remesh) checkFacesAtOnePoint(r.mesh);  // before the detection's time is spent
+      return r;
     } catch (const InputError& e) {
       throw InputError(o.input + ": " + e.what());
     }

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <unordered_map>
 
 namespace symremesh {
 
@@ -50,9 +52,32 @@ SymmetryDecision decideSymmetry(const std::vector<SymmetryPlane>& planes, const 
   return d;
 }
 
+void checkFacesAtOnePoint(const SurfaceMesh& mesh) {
+  struct PointHash {
+    std::size_t operator()(const Point3& p) const {
+      const std::hash<double> h;
+      return h(p.x()) ^ (h(p.y()) * 0x9e3779b97f4a7c15ULL) ^ (h(p.z()) * 0xc2b2ae3d27d4eb4fULL);
+    }
+  };
+  std::unordered_map<Point3, long, PointHash> facesAt;
+  facesAt.reserve(mesh.number_of_vertices());
+  for (const auto f : mesh.faces()) {
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      const Point3& p = mesh.point(v);
+      if (++facesAt[p] <= kMaxFacesAtOnePoint) continue;
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "more than %ld faces meet at the point (%g, %g, %g), more than remesh takes at one point",
+                    kMaxFacesAtOnePoint, p.x(), p.y(), p.z());
+      throw InputError(line);
+    }
+  }
+}
+
 RemeshResult remeshSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& givenPlanes,
                            const RemeshOptions& options, const ProgressCallback& progress) {
   options.validate();
+  checkFacesAtOnePoint(mesh);
   RemeshResult result;
   result.symmetry = decideSymmetry(givenPlanes, options.symmetry);
   const std::vector<SymmetryPlane> planes = result.symmetry.planesUsed ? givenPlanes : std::vector<SymmetryPlane>{};

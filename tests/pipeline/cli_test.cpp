@@ -638,10 +638,16 @@ TEST_F(Cli, HostileMeshesEndWithAMessageOrAResultWithinBoundedMemory) {
   EXPECT_TRUE(report["evaluate"]["result"]["manifold"].get<bool>());
 
   // Read, repair and detect finish on the fan (the repair's build was quadratic in the valence);
-  // `run` does not yet (DISABLED_HostileFanRunsThroughRemesh).
+  // run refuses it before the detection, with nothing written.
   o = limited("detect " + m.fan + " -o " + path("fan.json"));
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(fs::exists(path("fan.json")));
+  o = limited("--quiet run " + m.fan + " -o " + path("fan-out.ply"));
+  EXPECT_EQ(o.code, 3) << o.err;
+  EXPECT_NE(o.err.find("fan.ply: more than 1024 faces meet at the point (0, 0, 1)"), std::string::npos)
+      << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  EXPECT_FALSE(fs::exists(path("fan-out.ply")));
 
   o = limited("--quiet run " + m.huge + " -o " + path("huge-out.ply"));
   EXPECT_EQ(o.code, 3) << o.err;
@@ -650,13 +656,23 @@ TEST_F(Cli, HostileMeshesEndWithAMessageOrAResultWithinBoundedMemory) {
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
 }
 
-// A cone fanned from its apex through `run`: crashes in remesh (a stack overflow in CGAL's k-d
-// tree under TriangleTree, built on ~n/2 triangles whose first corner is the apex, from
-// computeMirrorMaps; with --no-symmetry from VertexFitTarget), already at 100,000 faces.
-// Run with --gtest_also_run_disabled_tests once that is fixed.
-TEST_F(Cli, DISABLED_HostileFanRunsThroughRemesh) {
-  const std::size_t n = hostileFaces();
-  const HostileMeshes m = writeHostileMeshes(dir_, n);
-  const Outcome o = run("run " + m.fan + " -o " + path("fan-out.ply"), addressSpaceLimit(n));
-  EXPECT_TRUE(o.code == 0 || o.code == 3) << o.code << "\n" << o.err;
+// A fan of as many faces as remesh takes at one point runs through to a valid result; one more
+// face is refused.
+TEST_F(Cli, AFanAtTheLimitRunsThroughAndOneFaceMoreIsRefused) {
+  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "a minute under ASan; the release run has it";
+  constexpr std::size_t kMaxFacesAtOnePoint = 1024;  // remesh.h
+  const HostileMeshes m = writeHostileMeshes(dir_, kMaxFacesAtOnePoint);
+  Outcome o = run("--quiet run " + m.fan + " -o " + path("fan-out.ply") + " --faces 200 --report " +
+                  path("fan.json"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto report = nlohmann::json::parse(slurp(path("fan.json")));
+  const auto& result = report["evaluate"]["result"];
+  EXPECT_TRUE(result["manifold"].get<bool>() && result["oriented"].get<bool>()) << result.dump();
+  EXPECT_FALSE(result["self_intersecting"].get<bool>()) << result.dump();
+  EXPECT_LE(report["output"]["faces"].get<long>(), 204);
+  fs::create_directories(path("more"));
+  const HostileMeshes more = writeHostileMeshes(path("more"), kMaxFacesAtOnePoint + 1);
+  o = run("--quiet run " + more.fan + " -o " + path("more-out.ply"));
+  EXPECT_EQ(o.code, 3) << o.err;
+  EXPECT_FALSE(fs::exists(path("more-out.ply")));
 }

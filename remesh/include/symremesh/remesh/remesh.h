@@ -64,6 +64,16 @@ struct RemeshResult {
 // The symmetry options applied to `planes` (strongest first).
 SymmetryDecision decideSymmetry(const std::vector<SymmetryPlane>& planes, const SymmetryOptions& options);
 
+// The most faces that may meet at one point of a remeshed surface. Every closest-point query near
+// such a point visits all their boxes (a fan's slivers overlap), so the stages that query the
+// surface grow with its square; no shared mesh comes near (168 is the largest).
+constexpr long kMaxFacesAtOnePoint = 1024;
+
+// Throws InputError naming the point when more than kMaxFacesAtOnePoint faces meet at it
+// (counted by position, so copies of a split vertex count together).
+void checkFacesAtOnePoint(const SurfaceMesh& mesh);
+
+// Throws InputError from checkFacesAtOnePoint, UsageError from options.validate().
 RemeshResult remeshSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
                            const RemeshOptions& options, const ProgressCallback& progress = {});
 
