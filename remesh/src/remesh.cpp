@@ -31,9 +31,9 @@ SymmetryDecision decideSymmetry(const std::vector<SymmetryPlane>& planes, const 
     d.reason = "no plane";
     return d;
   }
-  d.planesUsed = true;
   const double support = planes.front().support;
   char line[200];
+  d.planesUsed = options.mode == SymmetryOptions::Mode::kAmount || support >= options.autoSupport;
   if (options.mode == SymmetryOptions::Mode::kAmount) {
     d.amount = options.amount;
     std::snprintf(line, sizeof line, "given: %.3g of the way to the midway surface", d.amount);
@@ -44,8 +44,8 @@ SymmetryDecision decideSymmetry(const std::vector<SymmetryPlane>& planes, const 
                   100.0 * support, 100.0 * options.autoSupport);
   } else {
     std::snprintf(line, sizeof line,
-                  "auto: the first plane supports %.0f %% of the surface (below %.0f %%): only exact "
-                  "mirror images pair",
+                  "auto: the first plane supports %.0f %% of the surface (below %.0f %%): plain, no "
+                  "plane used",
                   100.0 * support, 100.0 * options.autoSupport);
   }
   d.reason = line;

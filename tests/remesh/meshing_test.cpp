@@ -554,5 +554,25 @@ TEST(RemeshSurface, AOneSidedDentStaysWhileTheRestIsMirrored) {
   EXPECT_LT(r.meshing.pairedVertices, static_cast<int>(output.numVertices()));
 }
 
+// A plane that supports too little of the surface: auto is the plain result, bit for bit, and the
+// report says why.
+TEST(Meshing, AutoLeavesAPoorlySupportedPlaneOut) {
+  const IndexedMesh input = withNormalNoise(symmetricBlob(3), 0.01, 5);
+  SymmetryPlane weak;
+  weak.plane = kPlaneX;
+  weak.support = 0.4;
+  RemeshOptions options;
+  options.partition.proxies = 30;
+  options.partition.iterations = underSanitizer() ? 5 : 15;
+  const RemeshResult autoResult = remeshSurface(toSurfaceMesh(input), {weak}, options);
+  options.symmetry.mode = SymmetryOptions::Mode::kOff;
+  const RemeshResult plain = remeshSurface(toSurfaceMesh(input), {weak}, options);
+  EXPECT_FALSE(autoResult.symmetry.planesUsed);
+  EXPECT_NE(autoResult.symmetry.reason.find("below 60 %"), std::string::npos) << autoResult.symmetry.reason;
+  const IndexedMesh a = toIndexedMesh(autoResult.mesh), b = toIndexedMesh(plain.mesh);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.positions, b.positions);
+}
+
 }  // namespace
 }  // namespace symremesh::test

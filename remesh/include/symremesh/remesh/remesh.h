@@ -16,7 +16,7 @@ namespace symremesh {
 // so the output's vertices there come in exact mirror pairs.
 struct SymmetryOptions {
   enum class Mode {
-    kAuto,    // 1 where the first plane supports at least autoSupport of the surface, else 0
+    kAuto,    // 1 where the first plane supports at least autoSupport of the surface, else off
     kOff,     // no plane: plain VSA and plain collapses
     kAmount,  // `amount` for the first plane
   };
