@@ -16,18 +16,24 @@
 #include "symremesh/pipeline/run.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
 
 namespace {
 
 using namespace symremesh;
 
 constexpr const char* kVersion = "symremesh 0.1.0";
+
+// The group of the options most runs leave alone: hidden from --help ("" hides in CLI11), shown
+// by --help-all.
+std::string advanced;
 
 // Options shared by the subcommands, bound to CLI11.
 struct CommonArgs {
@@ -63,22 +69,22 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   error->each([&o](const std::string&) { o.target = TargetKind::kError; });
   std::string& proxyMap = o.proxyMap;
   cmd->add_option("--iterations", p.iterations, "maximum Lloyd iterations")
-      ->check(CLI::Range(0, 100000))->capture_default_str();
+      ->check(CLI::Range(0, 100000))->capture_default_str()->group(advanced);
   cmd->add_option("--alpha", p.alpha, "position weight of the combined metric (0 = pure L2,1)")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd->add_option("--seed", p.seed, "seed of the deterministic seeding")->capture_default_str();
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(advanced);
+  cmd->add_option("--seed", p.seed, "seed of the deterministic seeding")->capture_default_str()->group(advanced);
   cmd->add_option("--support-distance", p.supportDistance,
                   "a face may pair with its mirror image when the image lies within this x the "
                   "bbox diagonal of the surface (given: for every plane, detected ones too)")
       ->check(CLI::Range(1e-6, 1.0))->capture_default_str()
-      ->each([&p](const std::string&) { p.supportFromPlanes = false; });
+      ->each([&p](const std::string&) { p.supportFromPlanes = false; })->group(advanced);
   cmd->add_option(
          "--mirror-tolerance", p.mirror.tolerance,
          "where components are their own (or each other's) mirror image in a plane within this x "
          "the bbox diagonal but triangulated differently, one side's reflection replaces the "
          "other before the partition (0 = never)")
       ->check(CLI::Range(0.0, 0.0999))
-      ->capture_default_str();
+      ->capture_default_str()->group(advanced);
   SymmetryOptions& sym = o.remeshOptions.symmetry;
   cmd->add_option_function<std::string>(
          "--symmetry",
@@ -106,18 +112,18 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   MeshingOptions& m = o.remeshOptions.meshing;
   cmd->add_option("--chord-error", m.chordError,
                   "without a budget, secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
-      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str()->group(advanced);
   cmd->add_option("--fit-iterations", m.fit.iterations,
                   "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
-      ->check(CLI::Range(0, 100))->capture_default_str();
-  cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
+      ->check(CLI::Range(0, 100))->capture_default_str()->group(advanced);
+  cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)")->group(advanced);
 }
 
 void addDetectOptions(CLI::App* cmd, DetectOptions& d) {
   cmd->add_option("--grid", d.gridSize, "grid size N of the N^3 symmetry transform")
-      ->check(CLI::Range(32, 512))->capture_default_str();
+      ->check(CLI::Range(32, 512))->capture_default_str()->group(advanced);
   cmd->add_option("--max-planes", d.maxPlanes, "maximum number of principal planes")
-      ->check(CLI::Range(1, 64))->capture_default_str();
+      ->check(CLI::Range(1, 64))->capture_default_str()->group(advanced);
 }
 
 std::vector<SymmetryPlane> collectPlanes(const PlaneArgs& p) {
@@ -127,6 +133,28 @@ std::vector<SymmetryPlane> collectPlanes(const PlaneArgs& p) {
   return planes;
 }
 
+// What a run made, in one line: faces in and out, RMSD, symmetry error and paired vertices for
+// the first plane, seconds.
+std::string summaryLine(const nlohmann::json& report) {
+  const auto number = [](const nlohmann::json& j, const char* key) {
+    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : -1.0;
+  };
+  const auto first = [](const nlohmann::json& j, const char* key) {
+    return j.contains(key) && j[key].is_array() && !j[key].empty() && j[key][0].is_number() ? j[key][0].get<double>()
+                                                                                             : -1.0;
+  };
+  char line[320];
+  int n = std::snprintf(line, sizeof line, "%s: %ld -> %ld faces", report["output"]["path"].get<std::string>().c_str(),
+                        report["repair"]["output_faces"].get<long>(), report["output"]["faces"].get<long>());
+  const nlohmann::json& e = report.contains("evaluate") ? report["evaluate"] : nlohmann::json::object();
+  if (number(e, "rmsd") >= 0.0) n += std::snprintf(line + n, sizeof line - n, ", RMSD %.3g", number(e, "rmsd"));
+  if (first(e, "symmetry_error") >= 0.0)
+    n += std::snprintf(line + n, sizeof line - n, ", symmetry error %.3g (input %.3g), %.1f %% vertices paired",
+                       first(e, "symmetry_error"), first(e, "symmetry_error_original"), 100.0 * first(e, "paired_fraction"));
+  std::snprintf(line + n, sizeof line - n, ", %.2f s", number(report["timings"], "total"));
+  return line;
+}
+
 int runWithPrinter(RunOptions& o, const CommonArgs& common, bool printReport) {
   cli::ProgressPrinter printer(common.quiet);
   ThreadLimit limit(common.threads);
@@ -134,6 +162,7 @@ int runWithPrinter(RunOptions& o, const CommonArgs& common, bool printReport) {
     if (!common.quiet || line.rfind("warning", 0) == 0) printer.message(line);
   });
   printer.finish();
+  if (!common.quiet && o.remesh) printer.message(summaryLine(r.report));
   if (printReport) std::cout << r.report.dump(2) << "\n";
   return 0;
 }
@@ -141,7 +170,17 @@ int runWithPrinter(RunOptions& o, const CommonArgs& common, bool printReport) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --help-all is --help with the advanced options shown.
+  std::vector<std::string> args(argv, argv + argc);
+  for (std::string& a : args) {
+    if (a != "--help-all") continue;
+    a = "--help";
+    advanced = "Advanced options";
+  }
+  std::vector<char*> argvs;
+  for (std::string& a : args) argvs.push_back(a.data());
   CLI::App app{"symremesh: symmetry-aware mesh simplification (symmetric Variational Shape Approximation)"};
+  app.footer(advanced.empty() ? "--help-all shows the advanced options too." : "");
   app.set_version_flag("--version", kVersion);
   app.require_subcommand(1);
   app.fallthrough();  // --threads and --quiet may follow the subcommand
@@ -157,7 +196,7 @@ int main(int argc, char** argv) {
   detect->add_option("input", det.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
   detect->add_option("-o,--output", det.planesOut, "planes file to write (JSON)")->required();
   addDetectOptions(detect, det.detect);
-  detect->add_option("--dump-transform", det.transformDump, "write the symmetry transform (binary, docs/detect.md)");
+  detect->add_option("--dump-transform", det.transformDump, "write the symmetry transform (binary, docs/detect.md)")->group(advanced);
   detect->add_option("--report", det.reportPath, "write a JSON report");
   detect->add_flag("--force,-f", common.force, "overwrite existing output files");
 
@@ -186,13 +225,13 @@ int main(int argc, char** argv) {
                      "output mesh (.ply, .obj, .off); in a batch a template such as out/{name}.ply")->required();
   runCmd->add_option("--render", run.renderFolder,
                      "write before/after pictures (input, plain vs symmetric proxies and results, symmetry deviation) into this folder");
-  runCmd->add_option("--summary", summaryPath, "batch: summary JSON (default: summary.json beside the outputs)");
+  runCmd->add_option("--summary", summaryPath, "batch: summary JSON (default: summary.json beside the outputs)")->group(advanced);
   runCmd->add_option("--jobs", concurrentFiles, "batch: files processed at the same time")
       ->check(CLI::Range(1, 64))->capture_default_str();
   addRemeshOptions(runCmd, run);
   addDetectOptions(runCmd, run.detect);
   addPlaneOptions(runCmd, runPlanes, true);
-  runCmd->add_option("--planes-out", run.planesOut, "write the planes used (JSON)");
+  runCmd->add_option("--planes-out", run.planesOut, "write the planes used (JSON)")->group(advanced);
   runCmd->add_option("--report", run.reportPath, "write the JSON report");
   runCmd->add_flag("--force,-f", common.force, "overwrite existing output files");
 
@@ -206,13 +245,13 @@ int main(int argc, char** argv) {
   addPlaneOptions(evalCmd, evalPlanes, false);
   evalCmd->add_option("--samples", evalOptions.samples, "area-uniform samples per surface")
       ->check(CLI::Range(100, 100000000))->capture_default_str();
-  evalCmd->add_option("--seed", evalOptions.seed, "sampling seed")->capture_default_str();
+  evalCmd->add_option("--seed", evalOptions.seed, "sampling seed")->capture_default_str()->group(advanced);
   evalCmd->add_option("--pair-tolerance", evalOptions.pairTolerance,
                       "a vertex is paired when a vertex lies within this x the original's bbox diagonal of its reflection")
       ->check(CLI::Range(0.0, 0.1))->capture_default_str();
   evalCmd->add_option("--support-distance", evalOptions.supportDistance,
                       "the supported region: vertices whose reflection lies within this x the diagonal of the original")
-      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str()->group(advanced);
   evalCmd->add_option("-o,--output", evalOut, "also write the JSON to this file");
   std::string heatmapPath;
   evalCmd->add_option("--heatmap", heatmapPath,
@@ -250,13 +289,13 @@ int main(int argc, char** argv) {
   gen->add_option("-o,--output", genOut, "output mesh (.ply, .obj, .off)")->required();
   gen->add_option("--faces", genOptions.faces, "approximate face count")->check(CLI::Range(1000, 2000000))->capture_default_str();
   gen->add_option("--noise", genOptions.noise, "normal noise, fraction of the diagonal")->check(CLI::Range(0.0, 0.05))->capture_default_str();
-  gen->add_option("--seed", genOptions.seed, "random seed")->capture_default_str();
+  gen->add_option("--seed", genOptions.seed, "random seed")->capture_default_str()->group(advanced);
   gen->add_flag("--no-holes", noHoles, "do not cut holes");
   gen->add_flag("--no-gash", noGash, "no asymmetric chin gash");
   gen->add_flag("--force,-f", common.force, "overwrite an existing output file");
 
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(argvs.size()), argvs.data());
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::string msg = e.what();

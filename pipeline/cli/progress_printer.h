@@ -1,5 +1,6 @@
-// Progress on stderr: one line redrawn in place on a terminal; on a pipe or file, a plain line
-// when a stage starts and when it has run for a while (so logs stay short). Silent with --quiet.
+// Progress on stderr: one line redrawn in place on a terminal; on a pipe or file, a line when a
+// stage ends ("lloyd done 0.51 s") and every 5 s of a long one (so logs stay short). Silent with
+// --quiet.
 #pragma once
 
 #include "symremesh/core/progress.h"
@@ -21,6 +22,7 @@ class ProgressPrinter {
 
  private:
   void update(std::string_view stage, double fraction);
+  void endStage(std::chrono::steady_clock::time_point now);  // plain mode: "STAGE done S s"
 
   bool quiet_;
   bool terminal_;

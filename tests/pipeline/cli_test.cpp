@@ -676,3 +676,25 @@ TEST_F(Cli, AFanAtTheLimitRunsThroughAndOneFaceMoreIsRefused) {
   EXPECT_EQ(o.code, 3) << o.err;
   EXPECT_FALSE(fs::exists(path("more-out.ply")));
 }
+
+// --help lists the common options, --help-all the advanced ones too; a run's log ends with one
+// line of what it made, and its progress lines say which stage ended and how long it took.
+TEST_F(Cli, HelpInTwoLevelsAndARunEndsWithItsSummary) {
+  const Outcome help = run("run --help"), all = run("run --help-all");
+  ASSERT_EQ(help.code, 0);
+  ASSERT_EQ(all.code, 0);
+  EXPECT_NE(help.out.find("--faces"), std::string::npos);
+  EXPECT_EQ(help.out.find("--alpha"), std::string::npos);
+  EXPECT_NE(help.out.find("--help-all"), std::string::npos);
+  EXPECT_NE(all.out.find("--alpha"), std::string::npos);
+  EXPECT_NE(all.out.find("Advanced options"), std::string::npos);
+  ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.ply")).code, 0);
+  const Outcome o = run("run " + path("m.ply") + " -o " + path("r.ply") + " --faces 300 --iterations 5");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("\nlloyd done "), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("lloyd 0"), std::string::npos) << o.err;
+  const std::string last = o.err.substr(o.err.rfind('\n', o.err.size() - 2) + 1);
+  EXPECT_NE(last.find("r.ply: "), std::string::npos) << last;
+  EXPECT_NE(last.find(" faces, RMSD "), std::string::npos) << last;
+  EXPECT_NE(last.find("vertices paired"), std::string::npos) << last;
+}
