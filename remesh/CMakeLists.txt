@@ -1,30 +1,33 @@
-# symremesh_remesh: symmetric VSA partition and symmetric meshing on a CGAL Surface_mesh.
-# The partition sources (split faces, metrics, proxy fit, mirror maps, Lloyd/teleport) ...
+# symremesh_remesh: the two stages of remeshing, one library. partition/: the faces split at the
+# planes, the midway surface, the mirror maps and halves, the metric and the symmetric VSA
+# partition. meshing/: from the partition to the mesh (patch mesh, anchors, chords, constrained
+# mirror-paired collapses, the vertex fit). remesh.h: both in one call.
 set(SYMREMESH_PARTITION_SOURCES
-  src/split_faces.cpp
-  src/mirror_blend.cpp
-  src/mirror_halves.cpp
-  src/vsa_metric.cpp
-  src/proxy_fit.cpp
-  src/mirror_map.cpp
-  src/vsa_partition.cpp
+  partition/src/split_faces.cpp
+  partition/src/mirror_blend.cpp
+  partition/src/mirror_halves.cpp
+  partition/src/vsa_metric.cpp
+  partition/src/proxy_fit.cpp
+  partition/src/mirror_map.cpp
+  partition/src/vsa_partition.cpp
 )
-# ... and the meshing sources (anchors, chords, the constrained collapses, the vertex fit, one call).
 set(SYMREMESH_MESHING_SOURCES
-  src/patch_mesh.cpp
-  src/anchors.cpp
-  src/chords.cpp
-  src/face_intersections.cpp
-  src/box_tree.cpp
-  src/lindstrom_turk.cpp
-  src/edge_collapse.cpp
-  src/vertex_fit.cpp
-  src/meshing.cpp
-  src/remesh.cpp
+  meshing/src/patch_mesh.cpp
+  meshing/src/anchors.cpp
+  meshing/src/chords.cpp
+  meshing/src/face_intersections.cpp
+  meshing/src/box_tree.cpp
+  meshing/src/lindstrom_turk.cpp
+  meshing/src/edge_collapse.cpp
+  meshing/src/vertex_fit.cpp
+  meshing/src/meshing.cpp
 )
-add_library(symremesh_remesh ${SYMREMESH_PARTITION_SOURCES} ${SYMREMESH_MESHING_SOURCES})
+add_library(symremesh_remesh ${SYMREMESH_PARTITION_SOURCES} ${SYMREMESH_MESHING_SOURCES} src/remesh.cpp)
 add_library(symremesh::remesh ALIAS symremesh_remesh)
-target_include_directories(symremesh_remesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(symremesh_remesh PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/partition/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/meshing/include)
 target_link_libraries(symremesh_remesh
   PUBLIC symremesh_core
   PRIVATE TBB::tbb symremesh_flags)
