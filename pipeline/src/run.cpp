@@ -86,11 +86,16 @@ std::vector<Plane> plainPlanes(const std::vector<SymmetryPlane>& planes) {
 RemeshResult remeshToFaces(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
                            const RunOptions& o, const ProgressCallback& progress, nlohmann::json& record) {
   RemeshOptions ro = o.remeshOptions;
-  ro.partition.proxies = proxiesForFaces(o.targetFaces, static_cast<int>(mesh.number_of_faces()));
-  ro.meshing.targetFaces = o.targetFaces;
+  // A budget above the input's face count asks for no simplification: the output has at most the
+  // input's faces (the split at the planes adds some).
+  const int inputFaces = static_cast<int>(mesh.number_of_faces());
+  const int budget = std::min(o.targetFaces, inputFaces);
+  ro.partition.proxies = proxiesForFaces(budget, inputFaces);
+  ro.meshing.targetFaces = budget;
   RemeshResult r = remeshSurface(mesh, planes, ro, progress);
   record = {{"kind", "faces"},
             {"requested", o.targetFaces},
+            {"budget", budget},
             {"proxies", ro.partition.proxies},
             {"faces", static_cast<int>(r.mesh.number_of_faces())},
             {"reached", r.meshing.collapse.reachedTarget}};

@@ -287,6 +287,36 @@ TEST_F(Cli, ManyComponentSoupsSimplifyValidly) {
   }
 }
 
+// Every shared mesh of up to 13K faces at 200 and 2,000 faces: the budget met within 2 % (never
+// above it), a 2-manifold, oriented output with no self-intersection the input does not have
+// (the larger meshes: benchmarks/peers).
+TEST_F(Cli, SharedMeshesLandOnTheirBudgetsValidly) {
+  if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
+  for (const char* name : {"max-planck-decimated.obj", "spot.obj", "cow.obj", "fandisk.obj", "cheburashka.obj",
+                           "homer.obj", "suzanne.obj", "teapot.obj"}) {
+    SYMREMESH_REQUIRE_SHARED_MESH(mesh, name);
+    for (int budget : {200, 2000}) {
+      SCOPED_TRACE(testing::Message() << name << " at " << budget);
+      const Outcome o = run("--quiet run " + mesh + " -o " + path("m.ply") + " --faces " + std::to_string(budget) +
+                            " --force --report " + path("m.json"));
+      ASSERT_EQ(o.code, 0) << o.err;
+      const auto report = nlohmann::json::parse(slurp(path("m.json")));
+      const auto& result = report["evaluate"]["result"];
+      const long inputFaces = report["evaluate"]["original"]["faces"].get<long>();
+      const long faces = result["faces"].get<long>();
+      EXPECT_TRUE(result["manifold"].get<bool>() && result["oriented"].get<bool>()) << result.dump();
+      if (!report["evaluate"]["original"]["self_intersecting"].get<bool>())
+        EXPECT_FALSE(result["self_intersecting"].get<bool>());
+      if (inputFaces > budget) {
+        EXPECT_LE(faces, budget);
+        EXPECT_GE(faces, budget - budget / 50);
+      } else {
+        EXPECT_LE(faces, inputFaces);
+      }
+    }
+  }
+}
+
 // Meshes that are mirror images of themselves within 1e-4 (mirrored before the partition) come
 // out exact mirror images with every plane `run` detects, not only their top one: a weaker
 // plane's snap must not move a vertex off its mirror image (4bd1e17e: 5.8e-3 before), and the
