@@ -248,6 +248,25 @@ std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane
   return out;
 }
 
+std::vector<int> unpairedVertices(const IndexedMesh& mesh, const Plane& plane, double tolerance, double diagonal) {
+  if (diagonal <= 0.0) diagonal = boundingBox(mesh.positions).diagonal();
+  std::vector<char> used(mesh.numVertices(), 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) used[v] = 1;
+  std::vector<Vec3> corners;
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v)
+    if (used[v]) corners.push_back(mesh.positions[v]);
+  const double radius = tolerance * diagonal;
+  const PointGrid grid(corners, radius);
+  std::vector<int> out;
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v) {
+    if (!used[v]) continue;
+    const Vec3& p = mesh.positions[v];
+    if (std::abs(plane.signedDistance(p)) > radius && !grid.anyWithin(plane.reflectPoint(p))) out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
 EvaluateResult evaluate(const IndexedMesh& original, const IndexedMesh& result,
                         const std::vector<Plane>& planes, const EvaluateOptions& options,
                         const std::vector<std::vector<char>>& selectedFaces) {

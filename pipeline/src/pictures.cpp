@@ -29,6 +29,9 @@ void setSymmetryValues(std::vector<RenderPanel>& panels, const Plane& plane) {
   std::vector<float> all;
   for (RenderPanel& p : panels) {
     p.vertexValues = symmetryDeviation(*p.mesh, plane);
+    // The vertices without an exact partner, where they are the exception (an output that pairs).
+    std::vector<int> unpaired = unpairedVertices(*p.mesh, plane);
+    if (2 * unpaired.size() <= p.mesh->numVertices()) p.markedVertices = std::move(unpaired);
     all.insert(all.end(), p.vertexValues.begin(), p.vertexValues.end());
   }
   if (all.empty()) return;

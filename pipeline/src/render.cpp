@@ -202,6 +202,9 @@ void checkPanel(const RenderPanel& panel) {
   for (float value : panel.vertexValues) {
     require(std::isfinite(value), "render: vertexValues must be finite");
   }
+  for (int v : panel.markedVertices) {
+    if (v < 0 || v >= static_cast<long long>(mesh.numVertices())) throw InputError("render: marked vertex out of range");
+  }
   const auto numVertices = static_cast<long long>(mesh.numVertices());
   for (const auto& t : mesh.triangles) {
     for (int i : t) {
@@ -235,6 +238,7 @@ class PanelRasterizer {
     projectVertices();
     rasterizeDepth();
     shadeSurface();
+    markVertices();
     for (const std::vector<Vec3>& polygon : planePolygons) overlayPlane(polygon);
     return color_;
   }
@@ -353,6 +357,32 @@ class PanelRasterizer {
         }
         for (int c = 0; c < 3; ++c) color_[3 * pixel + c] = static_cast<float>(rgb[c]);
       }
+    }
+  }
+
+  // Phase 3b: a square dot on each marked vertex that no face hides (a depth slack of 1 % of the
+  // panel's depth range keeps the vertex's own faces from hiding it).
+  void markVertices() {
+    if (panel_.markedVertices.empty()) return;
+    double nearest = -std::numeric_limits<double>::infinity(), farthest = std::numeric_limits<double>::infinity();
+    for (const Vec3& s : screen_) {
+      if (!std::isfinite(s.z())) continue;
+      nearest = std::max(nearest, s.z());
+      farthest = std::min(farthest, s.z());
+    }
+    const double slack = 0.01 * (nearest - farthest);
+    const double half = 0.5 * options_.markerSize;
+    for (int v : panel_.markedVertices) {
+      const Vec3& s = screen_[v];
+      if (!std::isfinite(s.x()) || !std::isfinite(s.y())) continue;
+      const int cx = static_cast<int>(std::floor(s.x())), cy = static_cast<int>(std::floor(s.y()));
+      if (cx < 0 || cy < 0 || cx >= width_ || cy >= height_) continue;
+      if (s.z() + slack < depth_[static_cast<std::size_t>(cy) * width_ + cx]) continue;  // hidden
+      for (int y = std::max(0, static_cast<int>(std::ceil(s.y() - half)));
+           y <= std::min(height_ - 1, static_cast<int>(std::floor(s.y() + half))); ++y)
+        for (int x = std::max(0, static_cast<int>(std::ceil(s.x() - half)));
+             x <= std::min(width_ - 1, static_cast<int>(std::floor(s.x() + half))); ++x)
+          blend(static_cast<std::size_t>(y) * width_ + x, 1.0, options_.markerColor);
     }
   }
 
@@ -500,6 +530,7 @@ void RenderOptions::validate() const {
   require(wireWidth > 0.0 && wireWidth <= 16.0, "render: wire width must be in (0, 16] pixels");
   require(planeOpacity >= 0.0 && planeOpacity <= 1.0, "render: plane opacity must be in [0, 1]");
   require(planePadding >= 0.0 && planePadding <= 1.0, "render: plane padding must be in [0, 1]");
+  require(markerSize > 0.0 && markerSize <= 64.0, "render: marker size must be in (0, 64] pixels");
 }
 
 Rgb heatColor(double t) {

@@ -3,6 +3,7 @@
 #include "shapes.h"
 
 #include "symremesh/core/errors.h"
+#include "symremesh/pipeline/evaluate.h"
 #include "symremesh/pipeline/render.h"
 
 #include <gtest/gtest.h>
@@ -323,4 +324,35 @@ TEST(Render, BadRequestsThrow) {
         writePng(Image{}, out);
       },
       UsageError);
+}
+
+// Marked vertices show as dots where the camera sees them and not through the surface; an
+// unpaired vertex of an otherwise symmetric sphere is found and marked.
+TEST(Render, MarkedVerticesShowWhereVisible) {
+  IndexedMesh sphere = test::icosphere(3);
+  const RenderOptions options = smallOptions("front");
+  const auto markerPixels = [&](const RenderPanel& panel) {
+    const Image image = renderPanels({panel}, options);
+    int count = 0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) count += image.pixel(x, y) == options.markerColor;
+    return count;
+  };
+  // The front view looks along -z at +z's side: the vertex with the largest z is visible, the
+  // smallest hidden.
+  int front = 0, back = 0;
+  for (std::size_t v = 0; v < sphere.numVertices(); ++v) {
+    if (sphere.positions[v].z() > sphere.positions[front].z()) front = static_cast<int>(v);
+    if (sphere.positions[v].z() < sphere.positions[back].z()) back = static_cast<int>(v);
+  }
+  RenderPanel panel = panelOf(sphere);
+  EXPECT_EQ(markerPixels(panel), 0);
+  panel.markedVertices = {front};
+  EXPECT_GE(markerPixels(panel), 9);
+  panel.markedVertices = {back};
+  EXPECT_EQ(markerPixels(panel), 0);
+  const Plane plane(Vec3(1, 0, 0), 0.0);
+  EXPECT_TRUE(unpairedVertices(sphere, plane).empty());
+  sphere.positions[front].x() += 0.05;
+  EXPECT_EQ(unpairedVertices(sphere, plane), std::vector<int>{front});
 }

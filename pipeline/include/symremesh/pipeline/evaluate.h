@@ -86,6 +86,12 @@ double symmetryError(const IndexedMesh& mesh, const Plane& plane, int samples, s
 // vertex of `mesh` to `mesh`, divided by `diagonal` (the mesh's own when 0).
 std::vector<float> symmetryDeviation(const IndexedMesh& mesh, const Plane& plane, double diagonal = 0.0);
 
+// The vertices of `mesh` used by a face that have no exact mirror partner about `plane`: no
+// vertex within tolerance x the diagonal of the reflection, and not that close to the plane
+// (EvaluateOptions::pairTolerance's meaning). diagonal <= 0: the mesh's own.
+std::vector<int> unpairedVertices(const IndexedMesh& mesh, const Plane& plane, double tolerance = 1e-9,
+                                  double diagonal = 0.0);
+
 // Evaluates `result` against `original` for the given planes. With `selectedFaces` (one flag
 // vector per plane, one flag per face of `result`, e.g. the faces of proxies that hold a patch on
 // each side of that plane) the result's symmetry error is also measured on those faces alone

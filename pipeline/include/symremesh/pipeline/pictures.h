@@ -33,7 +33,8 @@ struct RenderFilesOptions {
 void renderMeshFiles(const RenderFilesOptions& options);
 
 // The panels' per-vertex symmetry deviation with one shared colour scale (the 95th percentile
-// over all panels), so several results can be compared side by side.
+// over all panels), so several results can be compared side by side; on a panel where at least
+// half the vertices have an exact mirror partner, the others are marked.
 void setSymmetryValues(std::vector<RenderPanel>& panels, const Plane& plane);
 
 // Proxy colours per face of a partition's split mesh: mirrored patches share their proxy's colour.

@@ -55,6 +55,8 @@ struct RenderOptions {
                                   // of its vertex values, in (0, 1]
   Rgb wireColor = {20, 20, 20};
   double wireWidth = 1.0;  // wireframe line width in pixels, in (0, 16]
+  Rgb markerColor = {230, 0, 200};
+  double markerSize = 5.0;  // side of a marked vertex's dot in pixels, in (0, 64]
   Rgb planeColor = {40, 110, 230};
   double planeOpacity = 0.3;   // fill opacity of plane overlays in [0, 1] (outline opaque)
   double planePadding = 0.05;  // planes are clipped to the mesh's bbox grown by this
@@ -72,6 +74,7 @@ struct RenderPanel {
   float valueMax = 0.0f;            // value drawn red (0 = the valuePercentile quantile)
   bool wireframe = false;           // draw the triangle edges of the visible faces
   std::vector<Plane> planes;        // translucent quads, clipped to this mesh's grown bbox
+  std::vector<int> markedVertices;  // drawn as dots where visible (e.g. vertices without a mirror partner)
 };
 
 // An 8-bit RGB image, rows top to bottom, 3 bytes per pixel.
