@@ -264,10 +264,7 @@ int main(int argc, char** argv) {
     return static_cast<int>(ExitCode::kUsage);
   }
 
-  // The coarse level of the detection search never exceeds the requested grid.
-  for (DetectOptions* d : {&det.detect, &run.detect}) d->coarseGridSize = std::min(d->coarseGridSize, d->gridSize);
-  // The evaluation's supported region is the region the partition may pair (--support-distance).
-  for (RunOptions* r : {&rem, &run}) r->evaluation.supportDistance = r->remeshOptions.partition.supportDistance;
+  for (RunOptions* r : {&det, &rem, &run}) resolveDependentOptions(*r);
 
   try {
     if (detect->parsed()) {

@@ -28,9 +28,9 @@ constexpr double kErrorMargin = 1.05;
 
 using Clock = std::chrono::steady_clock;
 
-void checkOutputs(const RunOptions& o) {
+void checkOutputs(const RunOptions& o, bool outputRequired) {
   std::vector<std::string> outputs;
-  if (o.remesh) {
+  if (o.remesh && (outputRequired || !o.output.empty())) {
     if (o.output.empty()) throw UsageError("an output mesh is required (-o FILE)");
     if (meshFormatFromPath(o.output) == MeshFormat::kStl) {
       throw UsageError(o.output + ": STL output is not supported; use .ply, .obj or .off");
@@ -158,14 +158,7 @@ RemeshResult remeshToTarget(const SurfaceMesh& mesh, const IndexedMesh& input,
   return remeshSurface(mesh, planes, o.remeshOptions, progress);
 }
 
-}  // namespace
-
-RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, const LogCallback& log) {
-  auto say = [&log](const std::string& line) {
-    if (log) log(line);
-  };
-  const Clock::time_point start = Clock::now();
-  // Validate everything before any work.
+void validateRunOptions(const RunOptions& o) {
   o.repair.validate();
   if (o.planeSource == PlaneSource::kDetect) o.detect.validate();
   if (o.remesh) o.remeshOptions.validate();
@@ -174,18 +167,21 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
     throw UsageError("--error must be in (0, 1) (a fraction of the bounding-box diagonal)");
   }
   if (o.evaluate) o.evaluation.validate();
-  checkOutputs(o);
+}
 
+// Everything after the read: repair → planes → remesh → evaluate → pictures → write → report.
+// `timings` holds the stages before (the read, for a file).
+RunResult runOnSoup(const IndexedMesh& soup, const RunOptions& o, Clock::time_point start,
+                    std::vector<StageTiming> timings, const ProgressCallback& progress, const LogCallback& log) {
+  auto say = [&log](const std::string& line) {
+    if (log) log(line);
+  };
   RunResult result;
   nlohmann::json& report = result.report;
-  std::vector<StageTiming> timings;
   report["input"] = o.input;
+  Clock::time_point t0;
 
-  // Read and repair.
-  Clock::time_point t0 = Clock::now();
-  reportProgress(progress, "read", 0.0);
-  const IndexedMesh soup = readMeshFile(o.input);
-  timings.push_back({"read", secondsSince(t0)});
+  // Repair.
   t0 = Clock::now();
   reportProgress(progress, "repair", 0.0);
   RepairResult repaired = [&] {
@@ -340,7 +336,7 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
 
   // Write (each atomically; only now that everything has succeeded).
   t0 = Clock::now();
-  if (o.remesh) writeMeshFile(o.output, output);
+  if (o.remesh && !o.output.empty()) writeMeshFile(o.output, output);
   if (!o.proxyMap.empty() && o.remesh) {
     const Partition& part = remeshed.partition.partition;
     MeshAttributes a;
@@ -362,7 +358,35 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   if (o.remesh) report["output"] = {{"path", o.output}, {"vertices", output.numVertices()}, {"faces", output.numFaces()}};
   if (!o.reportPath.empty()) writeTextFileAtomically(o.reportPath, report.dump(2) + "\n");
   result.planes = std::move(planes);
+  result.output = std::move(output);
+  result.faceProxy = std::move(remeshed.faceProxy);
   return result;
+}
+
+}  // namespace
+
+RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, const LogCallback& log) {
+  const Clock::time_point start = Clock::now();
+  // Validate everything before any work.
+  validateRunOptions(o);
+  checkOutputs(o, true);
+  const Clock::time_point t0 = Clock::now();
+  reportProgress(progress, "read", 0.0);
+  const IndexedMesh soup = readMeshFile(o.input);
+  return runOnSoup(soup, o, start, {{"read", secondsSince(t0)}}, progress, log);
+}
+
+RunResult runPipelineOnMesh(const IndexedMesh& soup, const RunOptions& o, const ProgressCallback& progress,
+                            const LogCallback& log) {
+  const Clock::time_point start = Clock::now();
+  validateRunOptions(o);
+  checkOutputs(o, false);
+  return runOnSoup(soup, o, start, {}, progress, log);
+}
+
+void resolveDependentOptions(RunOptions& o) {
+  o.detect.coarseGridSize = std::min(o.detect.coarseGridSize, o.detect.gridSize);
+  o.evaluation.supportDistance = o.remeshOptions.partition.supportDistance;
 }
 
 }  // namespace symremesh

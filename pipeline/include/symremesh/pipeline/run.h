@@ -58,6 +58,8 @@ struct RunOptions {
 struct RunResult {
   nlohmann::json report;              // what --report writes (also returned for printing)
   std::vector<SymmetryPlane> planes;  // the planes used (or detected)
+  IndexedMesh output;                 // the simplified mesh (empty in detect-only mode)
+  std::vector<int> faceProxy;         // per face of `output`: its proxy
 };
 
 // One-line messages for the user (repair summary, warnings), never ends with a newline.
@@ -67,5 +69,16 @@ using LogCallback = std::function<void(const std::string& line)>;
 // errors of core/errors.h; a run that throws has written nothing.
 RunResult runPipeline(const RunOptions& options, const ProgressCallback& progress = {},
                       const LogCallback& log = {});
+
+// As runPipeline on a mesh held in memory instead of the file options.input (the Python module's
+// entry): options.input only names the mesh in the report; options.output may be empty, and then
+// the result is only returned (RunResult::output). The report lacks the "read" timing.
+RunResult runPipelineOnMesh(const IndexedMesh& soup, const RunOptions& options,
+                            const ProgressCallback& progress = {}, const LogCallback& log = {});
+
+// The options that follow from others, as every front end sets them: the coarse level of the
+// detection search never exceeds the requested grid; the evaluation's supported region is the
+// region the partition may pair (--support-distance).
+void resolveDependentOptions(RunOptions& options);
 
 }  // namespace symremesh
