@@ -18,6 +18,7 @@ option(SYMREMESH_BUILD_BENCHMARKS "Build the benchmarks (table1, scaling, detect
 option(SYMREMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SYMREMESH_WERROR "Treat warnings as errors" OFF)
 option(SYMREMESH_FUZZ "Build the libFuzzer targets of the readers (needs clang; make fuzz)" OFF)
+option(SYMREMESH_PYTHON "Build the Python module where pybind11 is found (pipeline/python)" ON)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -30,6 +31,29 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_library(LZ4_LIBRARY lz4 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+
+# The Python module: only where pybind11 is found, and not in the sanitizer or fuzz builds (an
+# instrumented extension loads into python only with the sanitizer runtime preloaded).
+set(SYMREMESH_PYTHON_BUILT OFF)
+if(SYMREMESH_PYTHON AND NOT SYMREMESH_SANITIZE AND NOT SYMREMESH_FUZZ)
+  # Blender's Python is Debian's: prefer it to another python3 earlier on the PATH (pyenv).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(SYMREMESH_PYTHON_BUILT ON)
+    # The static libraries are linked into the extension module.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    message(STATUS "symremesh: Python module with pybind11 ${pybind11_VERSION} for ${Python_EXECUTABLE}")
+  else()
+    message(STATUS "symremesh: no Python module (pybind11 not found; scripts/bootstrap installs pybind11-dev)")
+  endif()
+endif()
 
 # Warnings and reproducible floating point (no fused multiply-add contraction: serial and parallel
 # runs, and runs on different machines, give the same bits).
@@ -48,6 +72,9 @@ add_subdirectory(pipeline/core)
 add_subdirectory(detect)
 add_subdirectory(remesh)
 add_subdirectory(pipeline)
+if(SYMREMESH_PYTHON_BUILT)
+  add_subdirectory(pipeline/python)
+endif()
 
 if(SYMREMESH_BUILD_TESTS)
   enable_testing()

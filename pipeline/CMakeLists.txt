@@ -23,3 +23,4 @@ target_include_directories(symremesh_pipeline PRIVATE ${STB_INCLUDE_DIR})
 
 add_executable(symremesh cli/main.cpp cli/progress_printer.cpp)
 target_link_libraries(symremesh PRIVATE symremesh_pipeline CLI11::CLI11 symremesh_flags)
+install(TARGETS symremesh RUNTIME DESTINATION bin)

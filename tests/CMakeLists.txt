@@ -24,3 +24,11 @@ endfunction()
 add_subdirectory(pipeline)
 add_subdirectory(detect)
 add_subdirectory(remesh)
+
+# The Python module's tests where it is built; otherwise one test that says why they do not run.
+if(SYMREMESH_PYTHON_BUILT)
+  add_subdirectory(python)
+elseif(NOT SYMREMESH_SANITIZE)
+  add_test(NAME python_module COMMAND sh -c "echo 'skipped: no Python module (SYMREMESH_PYTHON is off, or pybind11 was not found: scripts/bootstrap installs pybind11-dev)'; exit 77")
+  set_tests_properties(python_module PROPERTIES SKIP_RETURN_CODE 77)
+endif()
