@@ -9,7 +9,7 @@ FUZZ_SECONDS ?= 300
 FUZZ_TARGETS ?= obj ply off stl planes
 FUZZ_FLAGS   ?= --coverage
 
-.PHONY: all bootstrap configure build demo test sanitize fuzz docs format clean
+.PHONY: all bootstrap configure build demo test sanitize fuzz docs format clean blender-addon
 
 all: build
 
@@ -33,6 +33,10 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The Blender add-on as an installable zip, the compiled Python module bundled (docs/blender.md).
+blender-addon: build
+	@scripts/make-blender-addon $(BUILD) $(BUILD)/symmetric_remesh.zip
 
 # Tests under AddressSanitizer + UndefinedBehaviorSanitizer, in their own build folder.
 sanitize: bootstrap
