@@ -260,3 +260,34 @@ def test_gil_is_released(sphere):
         done.wait(0.001)
     t.join()
     assert ticks > 20  # the main thread ran while the remesh did
+
+
+def test_float32_vertices_are_read_as_float64(sphere):
+    v, f = sphere
+    a = symremesh.remesh(v.astype(np.float32), f, proxies=20)
+    b = symremesh.remesh(v.astype(np.float32).astype(np.float64), f, proxies=20)
+    np.testing.assert_array_equal(a.vertices, b.vertices)
+
+
+CTRL_C = """
+import os, signal, sys, threading, time
+import symremesh
+from conftest import uv_sphere
+v, f = uv_sphere(rings=120, segments=160)
+threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    symremesh.remesh(v, f, "detect", faces=2000)
+    print("not interrupted")
+except KeyboardInterrupt:
+    print("interrupted")
+print(len(symremesh.remesh(*uv_sphere(), proxies=10).faces) > 0)
+"""
+
+
+def test_ctrl_c_stops_a_run():
+    import os
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, "-c", CTRL_C], capture_output=True, text=True, timeout=120,
+                       cwd=os.path.dirname(os.path.abspath(__file__)))
+    assert r.stdout.split() == ["interrupted", "True"], r.stdout + r.stderr
