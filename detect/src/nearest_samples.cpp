@@ -15,12 +15,23 @@
 #pragma GCC diagnostic pop
 
 #include <algorithm>
+#include <cmath>
 
 namespace symremesh {
 
+// The tree holds floats: beyond about 1e38 they overflow (and FLANN's build recurses without end on
+// the infinities), below about 1e-38 they vanish. Coordinates of a farther scale are multiplied by
+// a power of two (exact) that brings them near 1; any other scale is left as it is.
+constexpr int kMaxFloatExponent = 64;
+
 struct NearestSampleIndex::Impl {
-  std::vector<float> coords;  // row-major n x 3, relative to origin_
+  std::vector<float> coords;  // row-major n x 3, (p - origin_) * scale
+  double scale = 1.0;
   std::unique_ptr<flann::Index<flann::L2_Simple<float>>> index;
+
+  float coordinate(const Vec3& p, const Vec3& origin, int a) const {
+    return static_cast<float>((p[a] - origin[a]) * scale);
+  }
 };
 
 NearestSampleIndex::NearestSampleIndex(const std::vector<Vec3>& points)
@@ -29,9 +40,14 @@ NearestSampleIndex::NearestSampleIndex(const std::vector<Vec3>& points)
   Vec3 sum = Vec3::Zero();
   for (const Vec3& p : points_) sum += p;
   origin_ = sum / static_cast<double>(points_.size());
+  double largest = 0.0;
+  for (const Vec3& p : points_) largest = std::max(largest, (p - origin_).cwiseAbs().maxCoeff());
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  if (largest > 0.0 && std::abs(exponent) > kMaxFloatExponent) impl_->scale = std::ldexp(1.0, -exponent);
   impl_->coords.resize(points_.size() * 3);
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    for (int a = 0; a < 3; ++a) impl_->coords[3 * i + a] = static_cast<float>(points_[i][a] - origin_[a]);
+    for (int a = 0; a < 3; ++a) impl_->coords[3 * i + a] = impl_->coordinate(points_[i], origin_, a);
   }
   flann::Matrix<float> data(impl_->coords.data(), points_.size(), 3);
   impl_->index = std::make_unique<flann::Index<flann::L2_Simple<float>>>(
@@ -51,7 +67,7 @@ void NearestSampleIndex::nearest(const std::vector<Vec3>& queries, double maxDis
     const std::size_t count = end - begin;
     std::vector<float> q(count * 3);
     for (std::size_t i = 0; i < count; ++i) {
-      for (int a = 0; a < 3; ++a) q[3 * i + a] = static_cast<float>(queries[begin + i][a] - origin_[a]);
+      for (int a = 0; a < 3; ++a) q[3 * i + a] = impl_->coordinate(queries[begin + i], origin_, a);
     }
     std::vector<std::size_t> idx(count);
     std::vector<float> d2(count);
@@ -61,7 +77,8 @@ void NearestSampleIndex::nearest(const std::vector<Vec3>& queries, double maxDis
     flann::SearchParams params(-1);  // unlimited checks: exact
     params.cores = 1;                // the parallelism is ours
     params.max_neighbors = 1;
-    const float radius2 = static_cast<float>(maxDistance * maxDistance);  // FLANN L2 is squared
+    const double radius = maxDistance * impl_->scale;
+    const float radius2 = static_cast<float>(radius * radius);  // FLANN L2 is squared
     impl_->index->radiusSearch(qm, im, dm, radius2, params);
     for (std::size_t i = 0; i < count; ++i) {
       if (idx[i] == static_cast<std::size_t>(-1) || idx[i] >= points_.size()) continue;

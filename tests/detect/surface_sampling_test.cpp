@@ -101,5 +101,24 @@ TEST(SurfaceSampling, SkipsDegenerateAndInvalidFaces) {
   for (int f : s.faces) EXPECT_LT(f, static_cast<int>(mesh.numFaces()) - 2);
 }
 
+// The tree holds floats: coordinates near 1e38 (and near 1e-38) are brought to a float's range
+// first (unscaled, FLANN's build recurses on their infinities until the stack overflows).
+TEST(NearestSampleIndex, ExactAtFarOffScales) {
+  for (double scale : {1e38, 1e-40, 1.0}) {
+    std::vector<Vec3> points;
+    for (int i = 0; i < 200; ++i) points.push_back(scale * Vec3(std::cos(i), std::sin(1.3 * i), 0.01 * i - 1.0));
+    const NearestSampleIndex index(points);
+    std::vector<Vec3> queries;
+    for (const Vec3& p : points) queries.push_back(p + Vec3::Constant(1e-4 * scale));
+    std::vector<int> match;
+    std::vector<double> distance;
+    index.nearest(queries, 1e-2 * scale, match, distance);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      EXPECT_EQ(match[i], static_cast<int>(i)) << scale;
+      EXPECT_NEAR(distance[i], std::sqrt(3.0) * 1e-4 * scale, 1e-9 * scale) << scale;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace symremesh
