@@ -172,7 +172,8 @@ void validateRunOptions(const RunOptions& o) {
 // Everything after the read: repair → planes → remesh → evaluate → pictures → write → report.
 // `timings` holds the stages before (the read, for a file).
 RunResult runOnSoup(const IndexedMesh& soup, const RunOptions& o, Clock::time_point start,
-                    std::vector<StageTiming> timings, const ProgressCallback& progress, const LogCallback& log) {
+                    std::vector<StageTiming> timings, const ProgressCallback& progress,
+                    const LogCallback& log) {
   auto say = [&log](const std::string& line) {
     if (log) log(line);
   };

@@ -291,3 +291,10 @@ def test_ctrl_c_stops_a_run():
     r = subprocess.run([sys.executable, "-c", CTRL_C], capture_output=True, text=True, timeout=120,
                        cwd=os.path.dirname(os.path.abspath(__file__)))
     assert r.stdout.split() == ["interrupted", "True"], r.stdout + r.stderr
+
+
+def test_far_off_scales_do_not_crash(sphere):
+    v, f = sphere
+    for scale in (1e37, 1e-37):  # within the readers' range; detect's kd-tree holds floats
+        r = symremesh.remesh(v * scale, f, "detect", grid=32, faces=100)
+        assert np.all(np.isfinite(r.vertices)) and len(r.faces) > 0

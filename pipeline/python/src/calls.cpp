@@ -23,7 +23,8 @@ bool inRange(std::int64_t value) {
     return value >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
            value <= static_cast<std::int64_t>(std::numeric_limits<T>::max());
   } else {
-    return value >= 0 && static_cast<std::uint64_t>(value) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+    return value >= 0 && static_cast<std::uint64_t>(value) <=
+                             static_cast<std::uint64_t>(std::numeric_limits<T>::max());
   }
 }
 
@@ -56,11 +57,13 @@ class OptionReader {
     } else {
       static_assert(std::is_integral_v<T>);
       if (!v.is_number_integer()) throw UsageError(std::string(name) + " must be an integer");
-      const bool fits = v.is_number_unsigned()
-                            ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
-                            : inRange<T>(v.get<std::int64_t>());
+      const bool fits =
+          v.is_number_unsigned()
+              ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+              : inRange<T>(v.get<std::int64_t>());
       if (!fits) throw UsageError(std::string(name) + " is out of range: " + v.dump());
-      field = v.is_number_unsigned() ? static_cast<T>(v.get<std::uint64_t>()) : static_cast<T>(v.get<std::int64_t>());
+      field = v.is_number_unsigned() ? static_cast<T>(v.get<std::uint64_t>())
+                                     : static_cast<T>(v.get<std::int64_t>());
     }
     return true;
   }
@@ -85,7 +88,8 @@ class OptionReader {
 int readThreads(OptionReader& r) {
   int threads = 0;
   r.read("threads", threads);
-  if (threads < 0 || threads > 1024) throw UsageError("threads must be in [0, 1024] (0 = all cores)");
+  if (threads < 0 || threads > 1024)
+    throw UsageError("threads must be in [0, 1024] (0 = all cores)");
   return threads;
 }
 
@@ -160,15 +164,21 @@ RunOutput runCall(const IndexedMesh* mesh, const RunCall& call, const ProgressCa
   r.read("force", o.overwrite);
   r.finish();
   switch (call.planeChoice) {
-    case PlaneChoice::kNone: o.planeSource = PlaneSource::kNone; break;
-    case PlaneChoice::kDetect: o.planeSource = PlaneSource::kDetect; break;
+    case PlaneChoice::kNone:
+      o.planeSource = PlaneSource::kNone;
+      break;
+    case PlaneChoice::kDetect:
+      o.planeSource = PlaneSource::kDetect;
+      break;
     case PlaneChoice::kGiven:
       o.planeSource = PlaneSource::kGiven;
-      o.givenPlanes = call.planesFile.empty() ? parseGivenPlanes(call.givenPlanes) : readPlanesFile(call.planesFile);
+      o.givenPlanes = call.planesFile.empty() ? parseGivenPlanes(call.givenPlanes)
+                                              : readPlanesFile(call.planesFile);
       break;
   }
   resolveDependentOptions(o);
-  o.detect.validate();  // grid and max_planes are checked even where nothing is detected, as the CLI does
+  o.detect.validate();  // grid and max_planes are checked even where nothing is detected, as the
+                        // CLI does
 
   ThreadLimit limit(threads);
   RunResult result = mesh ? runPipelineOnMesh(*mesh, o, progress) : runPipeline(o, progress);
@@ -180,8 +190,8 @@ RunOutput runCall(const IndexedMesh* mesh, const RunCall& call, const ProgressCa
   return out;
 }
 
-nlohmann::json evaluateCall(const IndexedMesh& original, const IndexedMesh& result, const nlohmann::json& planes,
-                            const nlohmann::json& options) {
+nlohmann::json evaluateCall(const IndexedMesh& original, const IndexedMesh& result,
+                            const nlohmann::json& planes, const nlohmann::json& options) {
   EvaluateOptions e;
   OptionReader r(options);
   const int threads = readThreads(r);
@@ -197,6 +207,8 @@ nlohmann::json evaluateCall(const IndexedMesh& original, const IndexedMesh& resu
   return toJson(evaluate(original, result, plain, e));
 }
 
-nlohmann::json checkPlanes(const nlohmann::json& planes) { return planesToJson(parseGivenPlanes(planes)); }
+nlohmann::json checkPlanes(const nlohmann::json& planes) {
+  return planesToJson(parseGivenPlanes(planes));
+}
 
 }  // namespace symremesh::python

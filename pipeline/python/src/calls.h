@@ -24,18 +24,18 @@ enum class PlaneChoice {
 struct RunCall {
   PlaneChoice planeChoice = PlaneChoice::kNone;
   nlohmann::json givenPlanes = nlohmann::json::array();  // kGiven: planes-file dicts
-  std::string planesFile;        // kGiven: a planes file to read instead ("" = none)
-  nlohmann::json options = nlohmann::json::object();     // keyword options by CLI name
-  bool remesh = true;            // false: detect only
-  std::string input;             // run(): the mesh file; remesh(): names the mesh in the report
-  std::string output;            // run(): the mesh file to write ("" for in-memory calls)
+  std::string planesFile;  // kGiven: a planes file to read instead ("" = none)
+  nlohmann::json options = nlohmann::json::object();  // keyword options by CLI name
+  bool remesh = true;                                 // false: detect only
+  std::string input;   // run(): the mesh file; remesh(): names the mesh in the report
+  std::string output;  // run(): the mesh file to write ("" for in-memory calls)
 };
 
 struct RunOutput {
-  nlohmann::json report;          // the same document as --report
-  nlohmann::json planes;          // the planes used (or detected), planes-file dicts
-  IndexedMesh mesh;               // the simplified mesh (empty for detect)
-  std::vector<int> proxyOfFace;   // per face of `mesh`
+  nlohmann::json report;         // the same document as --report
+  nlohmann::json planes;         // the planes used (or detected), planes-file dicts
+  IndexedMesh mesh;              // the simplified mesh (empty for detect)
+  std::vector<int> proxyOfFace;  // per face of `mesh`
 };
 
 // Runs the pipeline on `mesh` (or, when null, on the file call.input). Throws the typed errors of
@@ -47,7 +47,8 @@ RunOutput runCall(const IndexedMesh* mesh, const RunCall& call, const ProgressCa
 nlohmann::json evaluateCall(const IndexedMesh& original, const IndexedMesh& result,
                             const nlohmann::json& planes, const nlohmann::json& options);
 
-// Checks that a plane list is a valid planes-file "planes" array; returns it canonical (all fields).
+// Checks that a plane list is a valid planes-file "planes" array; returns it canonical (all
+// fields).
 nlohmann::json checkPlanes(const nlohmann::json& planes);
 
 }  // namespace symremesh::python

@@ -21,8 +21,10 @@ namespace py = pybind11;
 namespace symremesh::python {
 namespace {
 
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "vertices are handed over as a float64 (n, 3) view");
-static_assert(sizeof(std::array<int, 3>) == 3 * sizeof(std::int32_t), "faces as an int32 (m, 3) view");
+static_assert(sizeof(Vec3) == 3 * sizeof(double),
+              "vertices are handed over as a float64 (n, 3) view");
+static_assert(sizeof(std::array<int, 3>) == 3 * sizeof(std::int32_t),
+              "faces as an int32 (m, 3) view");
 
 // The exception types, created once at import (held for the life of the interpreter).
 PyObject* errorType = nullptr;
@@ -72,12 +74,18 @@ nlohmann::json toJson(py::handle v) {
 
 py::object fromJson(const nlohmann::json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
-    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(j.get<std::string>());
     case nlohmann::json::value_t::array: {
       py::list out;
       for (const auto& item : j) out.append(fromJson(item));
@@ -88,7 +96,8 @@ py::object fromJson(const nlohmann::json& j) {
       for (const auto& item : j.items()) out[py::str(item.key())] = fromJson(item.value());
       return std::move(out);
     }
-    default: return py::none();
+    default:
+      return py::none();
   }
 }
 
@@ -104,7 +113,8 @@ std::string describe(const py::array& a) {
 py::array asArray(py::handle v, const char* name) {
   if (v.is_none()) throw py::value_error(std::string(name) + ": expected an array, got None");
   py::array a = py::array::ensure(v);
-  if (!a) throw py::value_error(std::string(name) + ": not an array: " + py::repr(v).cast<std::string>());
+  if (!a)
+    throw py::value_error(std::string(name) + ": not an array: " + py::repr(v).cast<std::string>());
   return a;
 }
 
@@ -113,7 +123,8 @@ std::vector<Vec3> positionsFrom(py::handle v, const char* name) {
   const py::array a = asArray(v, name);
   const char kind = a.dtype().kind();
   if (a.ndim() != 2 || a.shape(1) != 3 || kind != 'f' || a.shape(0) == 0) {
-    throw py::value_error(std::string(name) + ": expected a non-empty float array of shape (n, 3), got " + describe(a));
+    throw py::value_error(std::string(name) +
+                          ": expected a non-empty float array of shape (n, 3), got " + describe(a));
   }
   const auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   if (!d) throw py::value_error(std::string(name) + ": cannot be read as float64");
@@ -124,7 +135,8 @@ std::vector<Vec3> positionsFrom(py::handle v, const char* name) {
     for (int k = 0; k < 3; ++k) {
       const double c = x[3 * i + k];
       if (!std::isfinite(c) || std::abs(c) > kMaxCoordinate) {
-        throw py::value_error(std::string(name) + ": vertex " + std::to_string(i) + " has a coordinate that is " +
+        throw py::value_error(std::string(name) + ": vertex " + std::to_string(i) +
+                              " has a coordinate that is " +
                               (std::isfinite(c) ? "beyond 1e60" : "NaN or infinite"));
       }
       positions[i][k] = c;
@@ -134,11 +146,13 @@ std::vector<Vec3> positionsFrom(py::handle v, const char* name) {
 }
 
 // A (m, 3) array of integers, each a vertex index below `vertices`, as triangles.
-std::vector<std::array<int, 3>> trianglesFrom(py::handle v, const char* name, std::size_t vertices) {
+std::vector<std::array<int, 3>> trianglesFrom(py::handle v, const char* name,
+                                              std::size_t vertices) {
   const py::array a = asArray(v, name);
   const char kind = a.dtype().kind();
   if (a.ndim() != 2 || a.shape(1) != 3 || (kind != 'i' && kind != 'u') || a.shape(0) == 0) {
-    throw py::value_error(std::string(name) + ": expected a non-empty integer array of shape (m, 3), got " +
+    throw py::value_error(std::string(name) +
+                          ": expected a non-empty integer array of shape (m, 3), got " +
                           describe(a));
   }
   const auto d = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
@@ -150,8 +164,9 @@ std::vector<std::array<int, 3>> trianglesFrom(py::handle v, const char* name, st
     for (int k = 0; k < 3; ++k) {
       const std::int64_t i = x[3 * f + k];
       if (i < 0 || static_cast<std::uint64_t>(i) >= vertices) {
-        throw py::value_error(std::string(name) + ": face " + std::to_string(f) + " has vertex index " +
-                              std::to_string(i) + ", outside [0, " + std::to_string(vertices) + ")");
+        throw py::value_error(std::string(name) + ": face " + std::to_string(f) +
+                              " has vertex index " + std::to_string(i) + ", outside [0, " +
+                              std::to_string(vertices) + ")");
       }
       triangles[f][k] = static_cast<int>(i);
     }
@@ -174,8 +189,9 @@ py::array_t<T> viewOf(std::vector<Element>&& values, std::size_t columns) {
   const py::ssize_t n = static_cast<py::ssize_t>(owner->size());
   const T* data = owner->empty() ? nullptr : reinterpret_cast<const T*>(owner->data());
   if (columns == 1) return py::array_t<T>({n}, {static_cast<py::ssize_t>(sizeof(T))}, data, free);
-  return py::array_t<T>({n, static_cast<py::ssize_t>(columns)},
-                        {static_cast<py::ssize_t>(sizeof(Element)), static_cast<py::ssize_t>(sizeof(T))}, data, free);
+  return py::array_t<T>(
+      {n, static_cast<py::ssize_t>(columns)},
+      {static_cast<py::ssize_t>(sizeof(Element)), static_cast<py::ssize_t>(sizeof(T))}, data, free);
 }
 
 py::tuple meshArrays(IndexedMesh&& mesh) {
@@ -229,12 +245,14 @@ class ProgressRelay {
 
 // --- the functions behind __init__.py ---
 
-py::dict runFunction(py::object vertices, py::object faces, const std::string& planeChoice, py::object planes,
-                     const std::string& planesFile, py::dict options, bool remesh, const std::string& input,
-                     const std::string& output, py::object progress) {
+py::dict runFunction(py::object vertices, py::object faces, const std::string& planeChoice,
+                     py::object planes, const std::string& planesFile, py::dict options,
+                     bool remesh, const std::string& input, const std::string& output,
+                     py::object progress) {
   RunCall call;
-  call.planeChoice = planeChoice == "detect" ? PlaneChoice::kDetect
-                     : planeChoice == "given" ? PlaneChoice::kGiven : PlaneChoice::kNone;
+  call.planeChoice = planeChoice == "detect"  ? PlaneChoice::kDetect
+                     : planeChoice == "given" ? PlaneChoice::kGiven
+                                              : PlaneChoice::kNone;
   if (!planes.is_none()) call.givenPlanes = toJson(planes);
   call.planesFile = planesFile;
   call.options = toJson(options);
@@ -242,7 +260,8 @@ py::dict runFunction(py::object vertices, py::object faces, const std::string& p
   call.input = input;
   call.output = output;
   std::optional<IndexedMesh> mesh;
-  if (!vertices.is_none() || !faces.is_none()) mesh = meshFrom(vertices, faces, "vertices", "faces");
+  if (!vertices.is_none() || !faces.is_none())
+    mesh = meshFrom(vertices, faces, "vertices", "faces");
   ProgressRelay relay(std::move(progress));
   const ProgressCallback cb = relay.callback();
   RunOutput out = relay.run([&] { return runCall(mesh ? &*mesh : nullptr, call, cb); });
@@ -265,48 +284,58 @@ py::tuple loadFunction(const std::string& path) {
     mesh = readMeshFile(path, attributes);
   }
   py::dict extra;
-  if (!attributes.faceIds.empty()) extra["proxy"] = viewOf<std::int32_t>(std::move(attributes.faceIds), 1);
-  if (!attributes.faceColors.empty()) extra["face_colors"] = viewOf<std::uint8_t>(std::move(attributes.faceColors), 3);
+  if (!attributes.faceIds.empty())
+    extra["proxy"] = viewOf<std::int32_t>(std::move(attributes.faceIds), 1);
+  if (!attributes.faceColors.empty())
+    extra["face_colors"] = viewOf<std::uint8_t>(std::move(attributes.faceColors), 3);
   const py::tuple arrays = meshArrays(std::move(mesh));
   return py::make_tuple(arrays[0], arrays[1], extra);
 }
 
 // One attribute array: `count` rows of `columns` values of T, or none.
 template <typename T, typename Element>
-std::vector<Element> attributeFrom(py::handle v, const char* name, std::size_t count, std::size_t columns) {
+std::vector<Element> attributeFrom(py::handle v, const char* name, std::size_t count,
+                                   std::size_t columns) {
   if (v.is_none()) return {};
   const py::array a = asArray(v, name);
-  const bool shapeOk = columns == 1 ? a.ndim() == 1 : a.ndim() == 2 && a.shape(1) == static_cast<py::ssize_t>(columns);
+  const bool shapeOk = columns == 1
+                           ? a.ndim() == 1
+                           : a.ndim() == 2 && a.shape(1) == static_cast<py::ssize_t>(columns);
   if (!shapeOk || static_cast<std::size_t>(a.shape(0)) != count) {
     throw py::value_error(std::string(name) + ": expected " + std::to_string(count) + " rows of " +
                           std::to_string(columns) + ", got " + describe(a));
   }
   const auto d = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
-  if (!d) throw py::value_error(std::string(name) + ": cannot be read as " + py::str(py::dtype::of<T>()).cast<std::string>());
+  if (!d)
+    throw py::value_error(std::string(name) + ": cannot be read as " +
+                          py::str(py::dtype::of<T>()).cast<std::string>());
   std::vector<Element> out(count);
   std::memcpy(out.data(), d.data(), count * sizeof(Element));
   return out;
 }
 
-void saveFunction(const std::string& path, py::object vertices, py::object faces, bool force, py::object faceIds,
-                  const std::string& faceIdName, py::object faceColors, py::object vertexValues,
-                  const std::string& vertexValueName, py::object vertexColors) {
+void saveFunction(const std::string& path, py::object vertices, py::object faces, bool force,
+                  py::object faceIds, const std::string& faceIdName, py::object faceColors,
+                  py::object vertexValues, const std::string& vertexValueName,
+                  py::object vertexColors) {
   const IndexedMesh mesh = meshFrom(vertices, faces, "vertices", "faces");
   MeshAttributes a;
   a.faceIds = attributeFrom<std::int32_t, int>(faceIds, "face_ids", mesh.numFaces(), 1);
   if (!a.faceIds.empty()) a.faceIdName = faceIdName;
-  a.faceColors = attributeFrom<std::uint8_t, std::array<std::uint8_t, 3>>(faceColors, "face_colors", mesh.numFaces(), 3);
-  a.vertexValues = attributeFrom<float, float>(vertexValues, "vertex_values", mesh.numVertices(), 1);
+  a.faceColors = attributeFrom<std::uint8_t, std::array<std::uint8_t, 3>>(faceColors, "face_colors",
+                                                                          mesh.numFaces(), 3);
+  a.vertexValues =
+      attributeFrom<float, float>(vertexValues, "vertex_values", mesh.numVertices(), 1);
   if (!a.vertexValues.empty()) a.vertexValueName = vertexValueName;
-  a.vertexColors =
-      attributeFrom<std::uint8_t, std::array<std::uint8_t, 3>>(vertexColors, "vertex_colors", mesh.numVertices(), 3);
+  a.vertexColors = attributeFrom<std::uint8_t, std::array<std::uint8_t, 3>>(
+      vertexColors, "vertex_colors", mesh.numVertices(), 3);
   py::gil_scoped_release release;
   checkOutputPath(path, force);
   writeMeshFile(path, mesh, a);
 }
 
-py::object evaluateFunction(py::object v1, py::object f1, py::object v2, py::object f2, py::object planes,
-                            py::dict options) {
+py::object evaluateFunction(py::object v1, py::object f1, py::object v2, py::object f2,
+                            py::object planes, py::dict options) {
   const IndexedMesh original = meshFrom(v1, f1, "original vertices", "original faces");
   const IndexedMesh result = meshFrom(v2, f2, "result vertices", "result faces");
   const nlohmann::json p = planes.is_none() ? nlohmann::json::array() : toJson(planes);
@@ -333,13 +362,15 @@ PYBIND11_MODULE(_symremesh, m) {
   m.doc() = "The compiled half of symremesh; use the package symremesh (docs/python.md).";
 
   errorType = newException("symremesh.Error", PyExc_Exception, "A symremesh run failed.");
-  inputErrorType = newException("symremesh.InputError",
-                                py::make_tuple(py::handle(errorType), py::handle(PyExc_ValueError)).release().ptr(),
-                                "The input cannot be read or is not a usable mesh or planes file.");
-  outputErrorType = newException("symremesh.OutputError",
-                                 py::make_tuple(py::handle(errorType), py::handle(PyExc_OSError)).release().ptr(),
-                                 "An output cannot be written (missing folder, permissions, an existing "
-                                 "file without force=True).");
+  inputErrorType = newException(
+      "symremesh.InputError",
+      py::make_tuple(py::handle(errorType), py::handle(PyExc_ValueError)).release().ptr(),
+      "The input cannot be read or is not a usable mesh or planes file.");
+  outputErrorType =
+      newException("symremesh.OutputError",
+                   py::make_tuple(py::handle(errorType), py::handle(PyExc_OSError)).release().ptr(),
+                   "An output cannot be written (missing folder, permissions, an existing "
+                   "file without force=True).");
   m.attr("Error") = py::handle(errorType);
   m.attr("InputError") = py::handle(inputErrorType);
   m.attr("OutputError") = py::handle(outputErrorType);
@@ -357,15 +388,19 @@ PYBIND11_MODULE(_symremesh, m) {
     }
   });
 
-  m.def("run", &runFunction, py::arg("vertices"), py::arg("faces"), py::arg("plane_choice"), py::arg("planes"),
-        py::arg("planes_file"), py::arg("options"), py::arg("remesh"), py::arg("input"), py::arg("output"),
-        py::arg("progress"), "The pipeline on arrays (or on the file `input` when both arrays are None).");
+  m.def("run", &runFunction, py::arg("vertices"), py::arg("faces"), py::arg("plane_choice"),
+        py::arg("planes"), py::arg("planes_file"), py::arg("options"), py::arg("remesh"),
+        py::arg("input"), py::arg("output"), py::arg("progress"),
+        "The pipeline on arrays (or on the file `input` when both arrays are None).");
   m.def("load", &loadFunction, py::arg("path"), "(vertices, faces, attributes) of a mesh file.");
-  m.def("save", &saveFunction, py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("force"),
-        py::arg("face_ids"), py::arg("face_id_name"), py::arg("face_colors"), py::arg("vertex_values"),
-        py::arg("vertex_value_name"), py::arg("vertex_colors"), "Writes a mesh file atomically.");
-  m.def("evaluate", &evaluateFunction, py::arg("vertices"), py::arg("faces"), py::arg("result_vertices"),
-        py::arg("result_faces"), py::arg("planes"), py::arg("options"), "The evaluation document.");
-  m.def("check_planes", [](py::object planes) { return fromJson(checkPlanes(toJson(planes))); }, py::arg("planes"),
-        "The planes as complete planes-file dicts; ValueError for a bad one.");
+  m.def("save", &saveFunction, py::arg("path"), py::arg("vertices"), py::arg("faces"),
+        py::arg("force"), py::arg("face_ids"), py::arg("face_id_name"), py::arg("face_colors"),
+        py::arg("vertex_values"), py::arg("vertex_value_name"), py::arg("vertex_colors"),
+        "Writes a mesh file atomically.");
+  m.def("evaluate", &evaluateFunction, py::arg("vertices"), py::arg("faces"),
+        py::arg("result_vertices"), py::arg("result_faces"), py::arg("planes"), py::arg("options"),
+        "The evaluation document.");
+  m.def(
+      "check_planes", [](py::object planes) { return fromJson(checkPlanes(toJson(planes))); },
+      py::arg("planes"), "The planes as complete planes-file dicts; ValueError for a bad one.");
 }
