@@ -94,6 +94,19 @@ bpy.ops.mesh.primitive_cube_add()
 result = bpy.ops.object.symmetric_remesh(target="PROXIES", proxies=6, symmetry="OFF", plane="Y")
 check("cube, symmetry off: finished", result == {"FINISHED"})
 check("cube, symmetry off: plain", bpy.context.active_object["symremesh"]["symmetry"] == 0.0)
+# A mesh without faces: refused, nothing changed.
+points = bpy.data.meshes.new("points")
+points.from_pydata([(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)], [], [])
+cloud = bpy.data.objects.new("points", points)
+bpy.context.scene.collection.objects.link(cloud)
+bpy.context.view_layer.objects.active = cloud
+objects = len(bpy.data.objects)
+try:
+    result = str(bpy.ops.object.symmetric_remesh())
+except RuntimeError as e:  # an operator's error report raises in a script
+    result = str(e)
+check("no faces: refused with the module's message", "faces: expected a non-empty integer array" in result, result)
+check("no faces: nothing changed", len(bpy.data.objects) == objects and cloud.data is points and "symremesh" not in cloud)
 bpy.ops.object.empty_add()
 try:
     bpy.ops.object.symmetric_remesh()

@@ -190,7 +190,8 @@ def panel_lines(info):
     if "plane" in info:
         n = info["plane"]
         lines.append("Plane (%s): n = (%.3f, %.3f, %.3f), d = %.4g" % (info["plane_source"], n[0], n[1], n[2], n[3]))
-        lines.append("Plane support: %.0f %%" % (100.0 * info["plane_support"]))
+        if info["plane_source"] == "detect":
+            lines.append("Plane support: %.0f %%" % (100.0 * info["plane_support"]))
     else:
         lines.append("Plane: none")
     lines.append("Faces: %d -> %d (%d proxies)" % (info["input_faces"], info["faces"], info["proxies"]))
