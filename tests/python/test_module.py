@@ -298,3 +298,10 @@ def test_far_off_scales_do_not_crash(sphere):
     for scale in (1e37, 1e-37):  # within the readers' range; detect's kd-tree holds floats
         r = symremesh.remesh(v * scale, f, "detect", grid=32, faces=100)
         assert np.all(np.isfinite(r.vertices)) and len(r.faces) > 0
+
+
+def test_numpy_scalars_as_options(sphere):
+    a = symremesh.remesh(*sphere, proxies=np.int64(20), alpha=np.float32(0.5), symmetry=np.float64(0.0),
+                         force=np.True_, seed=np.uint64(5))
+    b = symremesh.remesh(*sphere, proxies=20, alpha=float(np.float32(0.5)), symmetry=0.0, force=True, seed=5)
+    np.testing.assert_array_equal(a.vertices, b.vertices)

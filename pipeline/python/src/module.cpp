@@ -36,6 +36,8 @@ PyObject* outputErrorType = nullptr;
 nlohmann::json toJson(py::handle v) {
   if (v.is_none()) return nullptr;
   if (PyBool_Check(v.ptr())) return v.ptr() == Py_True;
+  // A numpy scalar (np.int64, np.float32, np.bool_) as the Python value it holds.
+  if (py::isinstance(v, py::module_::import("numpy").attr("generic"))) return toJson(v.attr("item")());
   if (PyLong_Check(v.ptr()) || (PyIndex_Check(v.ptr()) && !PyFloat_Check(v.ptr()))) {
     int overflow = 0;
     const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()));
