@@ -30,6 +30,7 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_library(LZ4_LIBRARY lz4 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # header-only; glTF in pipeline/src/gltf_io.cpp
 
 # Warnings and reproducible floating point (no fused multiply-add contraction: serial and parallel
 # runs, and runs on different machines, give the same bits).

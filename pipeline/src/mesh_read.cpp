@@ -4,6 +4,7 @@
 // Files come from strangers: a count in a header is only a claim, checked against the bytes that
 // follow before anything is reserved for it (a 250-byte PLY may declare four billion vertices),
 // and every value read from the data is range-checked before it is converted to an integer.
+#include "gltf_io.h"
 #include "symremesh/core/errors.h"
 #include "symremesh/pipeline/mesh_io.h"
 
@@ -27,6 +28,12 @@ namespace {
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
+}
+
+// A colour channel as a byte, rounded; out-of-range values saturate.
+std::uint8_t colorByte(double v) {
+  if (std::isnan(v)) return 0;
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0) + 0.5);
 }
 
 // Vertex indices are ints everywhere downstream.
@@ -187,12 +194,18 @@ void requireTextContent(std::string_view data, const std::string& name, const ch
 }
 
 // ---------------------------------------------------------------------------------------------
-IndexedMesh readObj(std::string_view data, const std::string& name) {
+// OBJ: `v x y z [r g b]` (colours from 0 to 1, kept when every vertex has them) and `vn` normals
+// referenced by `f v//vn` or `f v/vt/vn` (averaged per vertex, kept when every corner has one).
+IndexedMesh readObj(std::string_view data, const std::string& name, MeshAttributes& attributes) {
   requireTextContent(data, name, "OBJ");
   IndexedMesh mesh;
   TextCursor in(data, name);
   std::vector<int> poly;
   std::size_t unknownLines = 0;
+  bool colorsBroken = false;         // a vertex without a colour
+  std::vector<Vec3f> normals;        // the vn lines
+  std::vector<Vec3f> normalSums;     // per vertex, of its corners' normals
+  bool normalsBroken = false;        // a corner without a normal
   while (true) {
     in.skipSpace(true);
     if (in.atEnd()) break;
@@ -200,7 +213,26 @@ IndexedMesh readObj(std::string_view data, const std::string& name) {
     if (key == "v") {
       const double x = in.number(), y = in.number(), z = in.number();
       if (mesh.positions.size() >= kMaxVertices) in.fail("more than 2^31 - 1 vertices");
+      // Up to four more numbers: `w`, or `r g b`.
+      double extra[4];
+      int extras = 0;
+      while (extras < 4 && !in.atLineEnd()) {
+        const std::string_view tok = in.token();
+        auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), extra[extras]);
+        if (ec != std::errc() || ptr != tok.data() + tok.size()) break;
+        ++extras;
+      }
+      const bool colored = extras >= 3;
+      if (colored && !colorsBroken && attributes.vertexColors.size() == mesh.positions.size()) {
+        attributes.vertexColors.push_back({colorByte(255.0 * extra[0]), colorByte(255.0 * extra[1]),
+                                           colorByte(255.0 * extra[2])});
+      } else {
+        colorsBroken = true;
+      }
       mesh.positions.emplace_back(x, y, z);
+    } else if (key == "vn") {
+      const double x = in.number(), y = in.number(), z = in.number();
+      normals.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
     } else if (key == "f") {
       poly.clear();
       while (!in.atLineEnd()) {
@@ -217,10 +249,24 @@ IndexedMesh readObj(std::string_view data, const std::string& name) {
                   " vertices so far)");
         }
         poly.push_back(static_cast<int>(resolved));
+        // The normal index after the second slash, if any.
+        const std::size_t second = tok.find('/', tok.find('/') + 1);
+        long long ni = 0;
+        const bool hasNormal =
+            tok.find('/') != std::string_view::npos && second != std::string_view::npos &&
+            std::from_chars(tok.data() + second + 1, tok.data() + tok.size(), ni).ec == std::errc();
+        const long long nn = static_cast<long long>(normals.size());
+        const long long nresolved = ni < 0 ? nn + ni : ni - 1;
+        if (!hasNormal || nresolved < 0 || nresolved >= nn) {
+          normalsBroken = true;
+        } else if (!normalsBroken) {
+          if (normalSums.size() < mesh.positions.size()) normalSums.resize(mesh.positions.size(), Vec3f::Zero());
+          normalSums[resolved] += normals[nresolved];
+        }
       }
       if (poly.size() < 3) in.fail("face with fewer than 3 vertices");
       addPolygon(poly, mesh);
-    } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
+    } else if (key == "vt" || key == "vp" || key == "g" || key == "o" || key == "s" ||
                key == "usemtl" || key == "mtllib" || key == "l" || key == "p" || key == "cstype" ||
                key == "deg" || key == "curv" || key == "surf" || key == "parm" || key == "end" ||
                key == "mg" || key == "bevel" || key == "c_interp" || key == "d_interp" ||
@@ -234,6 +280,12 @@ IndexedMesh readObj(std::string_view data, const std::string& name) {
       }
     }
     in.skipLine();
+  }
+  if (colorsBroken) attributes.vertexColors.clear();
+  if (!normalsBroken && !normalSums.empty()) {
+    normalSums.resize(mesh.positions.size(), Vec3f::Zero());
+    for (Vec3f& n : normalSums) n = n.allFinite() && n.norm() > 0.0f ? n.normalized() : Vec3f::Zero();
+    attributes.vertexNormals = std::move(normalSums);
   }
   return mesh;
 }
@@ -350,12 +402,6 @@ class BinaryCursor {
   const std::string& name_;
 };
 
-// A colour channel as a byte; out-of-range values saturate.
-std::uint8_t colorByte(double v) {
-  if (std::isnan(v)) return 0;
-  return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0));
-}
-
 std::vector<PlyElement> parsePlyHeader(std::string_view header, const std::string& name,
                                        std::string& format) {
   std::istringstream in{std::string(header)};
@@ -460,11 +506,18 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
     const bool isStrip = e.name == "tristrips";
     const int ilist = isFace || isStrip ? plyIndexList(e) : -1;
     int ix = -1, iy = -1, iz = -1, iid = -1, ired = -1, igreen = -1, iblue = -1;
+    std::array<int, 3> vcolor{-1, -1, -1}, vnormal{-1, -1, -1};
     for (int i = 0; i < static_cast<int>(e.properties.size()); ++i) {
       const auto& p = e.properties[i];
       if (isVertex && !p.isList && p.name == "x") ix = i;
       if (isVertex && !p.isList && p.name == "y") iy = i;
       if (isVertex && !p.isList && p.name == "z") iz = i;
+      if (isVertex && !p.isList) {
+        for (int k = 0; k < 3; ++k) {
+          if (p.name == std::array<const char*, 3>{"red", "green", "blue"}[k]) vcolor[k] = i;
+          if (p.name == std::array<const char*, 3>{"nx", "ny", "nz"}[k]) vnormal[k] = i;
+        }
+      }
       if (isFace && attributes && !p.isList) {
         if (!attributes->faceIdName.empty() && p.name == attributes->faceIdName) iid = i;
         if (p.name == "red") ired = i;
@@ -479,9 +532,13 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
       haveVertices = true;
     }
     const bool faceColors = ired >= 0 && igreen >= 0 && iblue >= 0;
+    const bool vertexColors = isVertex && attributes && vcolor[0] >= 0 && vcolor[1] >= 0 && vcolor[2] >= 0;
+    const bool vertexNormals = isVertex && attributes && vnormal[0] >= 0 && vnormal[1] >= 0 && vnormal[2] >= 0;
     const bool readFaceScalars = iid >= 0 || faceColors;
     for (std::uint64_t r = 0; r < e.count; ++r) {
       Vec3 p = Vec3::Zero();
+      std::array<std::uint8_t, 3> vertexColor{0, 0, 0};
+      Vec3f vertexNormal = Vec3f::Zero();
       const std::size_t firstTriangle = mesh.triangles.size();
       double faceId = 0.0;
       std::array<std::uint8_t, 3> color{0, 0, 0};
@@ -503,6 +560,12 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
           if (i == ix) p.x() = v;
           else if (i == iy) p.y() = v;
           else if (i == iz) p.z() = v;
+          for (int k = 0; k < 3; ++k) {
+            // Integer channels are bytes; float channels run from 0 to 1.
+            const bool unit = prop.type == PlyType::kFloat32 || prop.type == PlyType::kFloat64;
+            if (i == vcolor[k]) vertexColor[k] = colorByte(unit ? 255.0 * v : v);
+            if (i == vnormal[k]) vertexNormal[k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+          }
           continue;
         }
         const std::size_t count = readListLength(prop);
@@ -547,7 +610,11 @@ IndexedMesh readPly(std::string_view data, const std::string& name, MeshAttribut
           }
         }
       }
-      if (isVertex) mesh.positions.push_back(p);
+      if (isVertex) {
+        mesh.positions.push_back(p);
+        if (vertexColors) attributes->vertexColors.push_back(vertexColor);
+        if (vertexNormals) attributes->vertexNormals.push_back(vertexNormal);
+      }
       if (isFace && attributes) {
         if (iid >= 0 && !(faceId >= INT_MIN && faceId <= INT_MAX && faceId == std::floor(faceId))) {
           throw InputError(name + ": face " + std::to_string(r) + ": " + attributes->faceIdName +
@@ -705,12 +772,13 @@ MeshFormat meshFormatFromPath(const std::string& path) {
   if (ext == ".ply") return MeshFormat::kPly;
   if (ext == ".off") return MeshFormat::kOff;
   if (ext == ".stl") return MeshFormat::kStl;
+  if (ext == ".gltf" || ext == ".glb") return MeshFormat::kGltf;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw UsageError(path + ": is a directory, not a mesh file");
   if (ext.empty())
     throw UsageError(path +
-                     ": no extension to tell the mesh format (use .obj, .ply, .off or .stl)");
-  throw UsageError(path + ": unknown mesh format '" + ext + "' (use .obj, .ply, .off or .stl)");
+                     ": no extension to tell the mesh format (use .obj, .ply, .off, .stl, .gltf or .glb)");
+  throw UsageError(path + ": unknown mesh format '" + ext + "' (use .obj, .ply, .off, .stl, .gltf or .glb)");
 }
 
 IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string& name) {
@@ -727,10 +795,11 @@ IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string
 
   IndexedMesh mesh;
   switch (format) {
-    case MeshFormat::kObj: mesh = readObj(data, name); break;
+    case MeshFormat::kObj: mesh = readObj(data, name, attributes); break;
     case MeshFormat::kPly: mesh = readPly(data, name, &attributes); break;
     case MeshFormat::kOff: mesh = readOff(data, name); break;
     case MeshFormat::kStl: mesh = readStl(data, name); break;
+    case MeshFormat::kGltf: mesh = readGltf(data, name, attributes); break;
   }
 
   // Validation common to every format.
@@ -749,6 +818,18 @@ IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string
   }
   if (attributes.faceIds.size() != mesh.numFaces()) attributes.faceIds.clear();
   if (attributes.faceColors.size() != mesh.numFaces()) attributes.faceColors.clear();
+  if (attributes.vertexColors.size() != mesh.numVertices()) attributes.vertexColors.clear();
+  if (attributes.vertexNormals.size() != mesh.numVertices()) attributes.vertexNormals.clear();
+  // Unit normals or none: a zero or non-finite one (a file's placeholder) drops them all.
+  for (Vec3f& n : attributes.vertexNormals) {
+    const float length = n.norm();
+    if (!(std::isfinite(length) && length > 0.0f)) {
+      attributes.vertexNormals.clear();
+      attributes.warnings.push_back("normals of zero length or not finite: normals ignored");
+      break;
+    }
+    n /= length;
+  }
   if (mesh.triangles.empty()) {
     if (mesh.positions.empty()) throw InputError(name + ": no vertices and no faces");
     throw InputError(name + ": no faces (" + std::to_string(mesh.positions.size()) +

@@ -33,7 +33,7 @@ void checkOutputs(const RunOptions& o) {
   if (o.remesh) {
     if (o.output.empty()) throw UsageError("an output mesh is required (-o FILE)");
     if (meshFormatFromPath(o.output) == MeshFormat::kStl) {
-      throw UsageError(o.output + ": STL output is not supported; use .ply, .obj or .off");
+      throw UsageError(o.output + ": STL output is not supported; use .ply, .obj, .off, .gltf or .glb");
     }
     outputs.push_back(o.output);
   }

@@ -1,4 +1,4 @@
-# libFuzzer targets: one per mesh reader (fuzz_obj, fuzz_ply, fuzz_off, fuzz_stl) and one for the
+# libFuzzer targets: one per mesh reader (fuzz_obj, fuzz_ply, fuzz_off, fuzz_stl, fuzz_gltf) and one for the
 # planes file (fuzz_planes), under AddressSanitizer and UndefinedBehaviorSanitizer; fuzz_seeds
 # writes their seed corpus. Built with clang when SYMREMESH_FUZZ is ON (`make fuzz`, which runs
 # tests/fuzz/run); only the readers are compiled here, not CGAL's translation units, so the whole
@@ -13,10 +13,12 @@ set(SYMREMESH_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover
 # The readers, instrumented for coverage feedback (-fsanitize=fuzzer-no-link).
 add_library(symremesh_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/pipeline/src/mesh_read.cpp
+  ${PROJECT_SOURCE_DIR}/pipeline/src/gltf_io.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/src/planes_file.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/core/src/plane.cpp)
 target_include_directories(symremesh_fuzz_readers PUBLIC
   ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/core/include)
+target_include_directories(symremesh_fuzz_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(symremesh_fuzz_readers
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE symremesh_flags)
 target_compile_options(symremesh_fuzz_readers PUBLIC ${SYMREMESH_FUZZ_SANITIZERS}
@@ -28,10 +30,12 @@ target_link_options(symremesh_fuzz_readers PUBLIC ${SYMREMESH_FUZZ_SANITIZERS})
 # region coverage a corpus reaches (tests/fuzz/run --coverage; not built by default).
 add_library(symremesh_fuzz_readers_coverage STATIC EXCLUDE_FROM_ALL
   ${PROJECT_SOURCE_DIR}/pipeline/src/mesh_read.cpp
+  ${PROJECT_SOURCE_DIR}/pipeline/src/gltf_io.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/src/planes_file.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/core/src/plane.cpp)
 target_include_directories(symremesh_fuzz_readers_coverage PUBLIC
   ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/core/include)
+target_include_directories(symremesh_fuzz_readers_coverage SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(symremesh_fuzz_readers_coverage
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE symremesh_flags)
 target_compile_options(symremesh_fuzz_readers_coverage PUBLIC -fprofile-instr-generate -fcoverage-mapping)
@@ -59,6 +63,7 @@ symremesh_add_fuzzer(fuzz_obj mesh_reader_fuzzer.cpp kObj)
 symremesh_add_fuzzer(fuzz_ply mesh_reader_fuzzer.cpp kPly)
 symremesh_add_fuzzer(fuzz_off mesh_reader_fuzzer.cpp kOff)
 symremesh_add_fuzzer(fuzz_stl mesh_reader_fuzzer.cpp kStl)
+symremesh_add_fuzzer(fuzz_gltf mesh_reader_fuzzer.cpp kGltf)
 symremesh_add_fuzzer(fuzz_planes planes_file_fuzzer.cpp)
 
 # The seed corpus: the readers above (so it also runs under the sanitizers) and the writer.

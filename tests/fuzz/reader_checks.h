@@ -36,10 +36,11 @@ inline std::string checkErrorMessage(const std::string& message) {
 // Bytes held by what a reader returned (the sizes, not the capacities).
 inline std::size_t meshBytes(const IndexedMesh& mesh, const MeshAttributes& attributes) {
   return mesh.positions.size() * sizeof(Vec3) + mesh.triangles.size() * sizeof(mesh.triangles[0]) +
-         attributes.faceIds.size() * sizeof(int) + attributes.faceColors.size() * 3;
+         attributes.faceIds.size() * sizeof(int) + attributes.faceColors.size() * 3 +
+         attributes.vertexColors.size() * 3 + attributes.vertexNormals.size() * sizeof(Vec3f);
 }
 
-// Reads `data` as `format` (PLY twice: without and with face attributes, which take another code
+// Reads `data` as `format` (glTF: JSON or binary by the magic; PLY twice: without and with face attributes, which take another code
 // path, and the two meshes must agree). Returns "" when every promise holds, else what broke.
 inline std::string checkMeshReader(std::string_view data, MeshFormat format) {
   IndexedMesh mesh;
@@ -61,6 +62,17 @@ inline std::string checkMeshReader(std::string_view data, MeshFormat format) {
     return "face ids do not match the faces";
   if (!attributes.faceColors.empty() && attributes.faceColors.size() != mesh.numFaces())
     return "face colours do not match the faces";
+  if (!attributes.vertexColors.empty() && attributes.vertexColors.size() != mesh.numVertices())
+    return "vertex colours do not match the vertices";
+  if (!attributes.vertexNormals.empty() && attributes.vertexNormals.size() != mesh.numVertices())
+    return "vertex normals do not match the vertices";
+  for (const Vec3f& n : attributes.vertexNormals)
+    if (!(std::abs(n.norm() - 1.0f) < 1e-3f)) return "a vertex normal is not of unit length";
+  for (const std::string& w : attributes.warnings) {
+    if (w.find('\n') != std::string::npos || w.size() > 400) return "a warning of more than one short line: " + w;
+    for (char c : w)
+      if (c >= 0 && c < 32) return "a warning with a control character: " + w;
+  }
   if (meshBytes(mesh, attributes) > kMaxBytesPerInputByte * data.size()) {
     return "the mesh takes " + std::to_string(meshBytes(mesh, attributes)) + " bytes for " +
            std::to_string(data.size()) + " bytes of input";
