@@ -6,7 +6,7 @@ SYMREMESH = $(BUILD)/pipeline/symremesh
 # make fuzz: the libFuzzer targets of the readers, FUZZ_SECONDS each (docs/fuzzing.md).
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 300
-FUZZ_TARGETS ?= obj ply off stl planes
+FUZZ_TARGETS ?= obj ply off stl gltf planes
 FUZZ_FLAGS   ?= --coverage
 
 .PHONY: all bootstrap configure build demo test sanitize fuzz docs format clean

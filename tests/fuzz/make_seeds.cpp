@@ -1,11 +1,12 @@
 // fuzz_seeds OUTPUT_FOLDER [SHARED_MESHES_FOLDER]: the seed corpus of the fuzz targets, one
-// sub-folder per target (obj, ply, off, stl, planes). Small procedural meshes (with quads and
+// sub-folder per target (obj, ply, off, stl, gltf, planes). Small procedural meshes (with quads and
 // polygons, a high-valence fan, a non-manifold edge) and crops of three shared meshes when the
 // folder is given and holds them (bunny-small.off, suzanne.obj, teapot.obj: their first faces,
 // read and written by symremesh's own reader and writer), each in every variant the readers know:
 // OBJ with v/vt/vn and negative indices; PLY ASCII, binary little and big endian, several
 // property types, extra properties, face attributes, Stanford tristrips; OFF, COFF, NOFF; STL
-// ASCII and binary. Generated into the build folder, never committed.
+// ASCII and binary; glTF JSON and GLB with node transforms, index types and primitive modes.
+// Generated into the build folder, never committed.
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/planes_file.h"
 
@@ -310,6 +311,130 @@ std::string stlBinary(const IndexedMesh& m, bool solidHeader) {
   return out;
 }
 
+// ---------------------------------------------------------------------------------------------
+// glTF: hand-built documents with what symremesh's writer does not write (node trees with
+// transforms, byte and short indices, strips, fans, no indices, points, VEC4 byte colours),
+// as JSON with a data: URI and as GLB.
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
+    out += k[v >> 18 & 63];
+    out += k[v >> 12 & 63];
+    out += i + 1 < bytes.size() ? k[v >> 6 & 63] : '=';
+    out += i + 2 < bytes.size() ? k[v & 63] : '=';
+  }
+  return out;
+}
+
+std::string glb(const std::string& json, const std::string& bin) {
+  std::string j = json, b = bin;
+  while (j.size() % 4) j += ' ';
+  while (b.size() % 4) b += '\0';
+  std::string out = "glTF";
+  auto u32 = [&out](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(static_cast<std::uint32_t>(12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size())));
+  u32(static_cast<std::uint32_t>(j.size()));
+  u32(0x4E4F534A);
+  out += j;
+  if (!b.empty()) {
+    u32(static_cast<std::uint32_t>(b.size()));
+    u32(0x004E4942);
+    out += b;
+  }
+  return out;
+}
+
+// variant 0: ushort indices, TRS node under a matrix node, VEC4 ubyte colours; 1: ubyte indices
+// (meshes under 256 vertices), a strip and a fan of the first vertices, a points primitive;
+// 2: no indices (a triangle soup), two nodes instancing the mesh.
+void gltfVariant(const fs::path& out, const std::string& n, const IndexedMesh& m, int variant) {
+  if (variant == 1 && m.numVertices() > 255) return;
+  std::string bin;
+  auto f32 = [&bin](float v) { bin.append(reinterpret_cast<const char*>(&v), 4); };
+  auto pad = [&bin] { while (bin.size() % 4) bin += '\0'; };
+  nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array();
+  auto view = [&](std::size_t offset) {
+    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bin.size() - offset}});
+    return views.size() - 1;
+  };
+  IndexedMesh soup;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) soup.positions.push_back(m.positions[t[k]]);
+  const IndexedMesh& src = variant == 2 ? soup : m;
+  std::size_t offset = bin.size();
+  for (const Vec3& p : src.positions)
+    for (int k = 0; k < 3; ++k) f32(static_cast<float>(p[k]));
+  accessors.push_back({{"bufferView", view(offset)}, {"componentType", 5126}, {"count", src.numVertices()},
+                       {"type", "VEC3"}, {"min", {-1e3, -1e3, -1e3}}, {"max", {1e3, 1e3, 1e3}}});
+  nlohmann::json attributes = {{"POSITION", 0}};
+  nlohmann::json primitives = nlohmann::json::array();
+  if (variant == 0) {
+    offset = bin.size();
+    for (std::size_t v = 0; v < src.numVertices(); ++v)
+      for (int k = 0; k < 4; ++k) bin += static_cast<char>((v * 37 + k * 80) & 255);
+    accessors.push_back({{"bufferView", view(offset)}, {"componentType", 5121}, {"normalized", true},
+                         {"count", src.numVertices()}, {"type", "VEC4"}});
+    attributes["COLOR_0"] = 1;
+  }
+  if (variant != 2) {
+    offset = bin.size();
+    for (const auto& t : m.triangles)
+      for (int k = 0; k < 3; ++k) {
+        if (variant == 0) {
+          const std::uint16_t i = static_cast<std::uint16_t>(t[k]);
+          bin.append(reinterpret_cast<const char*>(&i), 2);
+        } else {
+          bin += static_cast<char>(t[k]);
+        }
+      }
+    const std::size_t indexView = view(offset);
+    pad();
+    accessors.push_back({{"bufferView", indexView}, {"componentType", variant == 0 ? 5123 : 5121},
+                         {"count", 3 * m.numFaces()}, {"type", "SCALAR"}});
+    primitives.push_back({{"attributes", attributes}, {"indices", accessors.size() - 1}});
+  } else {
+    primitives.push_back({{"attributes", attributes}, {"mode", 4}});
+  }
+  if (variant == 1) {
+    primitives.push_back({{"attributes", attributes}, {"indices", accessors.size() - 1}, {"mode", 5}});
+    primitives.push_back({{"attributes", attributes}, {"indices", accessors.size() - 1}, {"mode", 6}});
+    primitives.push_back({{"attributes", attributes}, {"mode", 0}});
+  }
+  nlohmann::json nodes = nlohmann::json::array();
+  if (variant == 0) {
+    nodes.push_back({{"matrix", {1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0.5, 0, 0, 1}}, {"children", {1}}});
+    nodes.push_back({{"mesh", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, 0.7071068, 0, 0.7071068}},
+                     {"scale", {2, 2, -2}}});
+  } else if (variant == 1) {
+    nodes.push_back({{"mesh", 0}});
+  } else {
+    nodes.push_back({{"mesh", 0}, {"translation", {-3, 0, 0}}});
+    nodes.push_back({{"mesh", 0}, {"scale", {-1, 1, 1}}});
+  }
+  nlohmann::json roots = nlohmann::json::array();
+  roots.push_back(0);
+  if (variant == 2) roots.push_back(1);
+  const nlohmann::json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", roots}}}},
+      {"nodes", nodes},
+      {"meshes", {{{"primitives", primitives}}}},
+      {"accessors", accessors},
+      {"bufferViews", views},
+      {"buffers", {{{"byteLength", bin.size()}}}}};
+  nlohmann::json embedded = doc;
+  embedded["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(bin);
+  const std::string stem = n + "-v" + std::to_string(variant);
+  put(out / "gltf" / (stem + ".gltf"), embedded.dump());
+  put(out / "gltf" / (stem + ".glb"), glb(doc.dump(), bin));
+}
+
 // Every variant of one mesh, into the per-target folders.
 void writeSeeds(const fs::path& out, const PolyMesh& poly) {
   const IndexedMesh tri = fanned(poly);
@@ -347,6 +472,17 @@ void writeSeeds(const fs::path& out, const PolyMesh& poly) {
   put(out / "stl" / (n + "-ascii.stl"), stlAscii(tri));
   put(out / "stl" / (n + "-binary.stl"), stlBinary(tri, false));
   put(out / "stl" / (n + "-solid-binary.stl"), stlBinary(tri, true));
+  // glTF: symremesh's writer (plain, with normals and colours; JSON and GLB), the hand-built ones.
+  MeshAttributes va;
+  for (std::size_t v = 0; v < tri.numVertices(); ++v) {
+    va.vertexColors.push_back({static_cast<std::uint8_t>(v), 100, 200});
+    va.vertexNormals.push_back(symremesh::Vec3f(0.0f, 0.6f, 0.8f));
+  }
+  for (const char* ext : {".gltf", ".glb"}) {
+    symremesh::writeMeshFile((out / "gltf" / (n + ext)).string(), tri);
+    symremesh::writeMeshFile((out / "gltf" / (n + "-attributes" + ext)).string(), tri, va);
+  }
+  for (int variant = 0; variant < 3; ++variant) gltfVariant(out, n, tri, variant);
 }
 
 void writePlaneSeeds(const fs::path& out) {
@@ -377,7 +513,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  for (const char* t : {"obj", "ply", "off", "stl", "planes"}) fs::create_directories(out / t);
+  for (const char* t : {"obj", "ply", "off", "stl", "gltf", "planes"}) fs::create_directories(out / t);
   try {
     std::vector<PolyMesh> meshes = {tetrahedron(), cube(), torus(8, 4), fan(40), polygonsAndFin()};
     if (argc > 2) {
