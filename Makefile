@@ -29,7 +29,8 @@ demo: build
 	$(SYMREMESH) run out/demo/mask.ply -o out/demo/result.ply --faces 1000 \
 	    --planes-out out/demo/planes.json --report out/demo/report.json \
 	    --proxy-map out/demo/proxies.ply --force
-	@echo "demo: wrote out/demo/result.ply, out/demo/planes.json, out/demo/report.json"
+	$(SYMREMESH) render out/demo/mask.ply out/demo/result.ply -o out/demo/result.png --force
+	@echo "demo: wrote out/demo/result.ply, out/demo/planes.json, out/demo/report.json, out/demo/result.png"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

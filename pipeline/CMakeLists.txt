@@ -6,6 +6,7 @@ add_library(symremesh_pipeline
   src/mesh_write.cpp
   src/gltf_io.cpp
   src/repair.cpp
+  src/attribute_transfer.cpp
   src/evaluate.cpp
   src/planes_file.cpp
   src/report.cpp

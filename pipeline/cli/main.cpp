@@ -111,6 +111,8 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
                   "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
       ->check(CLI::Range(0, 100))->capture_default_str();
   cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
+  cmd->add_flag("--no-attributes{false}", o.attributes,
+                "drop the input's vertex colours and normals (by default carried to the output)");
 }
 
 void addDetectOptions(CLI::App* cmd, DetectOptions& d) {
@@ -154,7 +156,7 @@ int main(int argc, char** argv) {
   det.remesh = false;
   det.evaluate = false;
   CLI::App* detect = app.add_subcommand("detect", "detect the principal symmetry planes and write them as JSON");
-  detect->add_option("input", det.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
+  detect->add_option("input", det.input, "input mesh (OBJ, PLY, OFF, STL, glTF)")->required();
   detect->add_option("-o,--output", det.planesOut, "planes file to write (JSON)")->required();
   addDetectOptions(detect, det.detect);
   detect->add_option("--dump-transform", det.transformDump, "write the symmetry transform (binary, docs/detect.md)");
@@ -166,8 +168,8 @@ int main(int argc, char** argv) {
   rem.planeSource = PlaneSource::kNone;
   PlaneArgs remPlanes;
   CLI::App* remesh = app.add_subcommand("remesh", "simplify with the given planes (plain VSA without planes)");
-  remesh->add_option("input", rem.input, "input mesh (OBJ, PLY, OFF, STL)")->required();
-  remesh->add_option("-o,--output", rem.output, "output mesh (.ply, .obj, .off)")->required();
+  remesh->add_option("input", rem.input, "input mesh (OBJ, PLY, OFF, STL, glTF)")->required();
+  remesh->add_option("-o,--output", rem.output, "output mesh (.ply, .obj, .off, .gltf, .glb)")->required();
   addRemeshOptions(remesh, rem);
   addPlaneOptions(remesh, remPlanes, false);
   remesh->add_option("--report", rem.reportPath, "write the JSON report");
@@ -181,9 +183,9 @@ int main(int argc, char** argv) {
   int concurrentFiles = 2;
   CLI::App* runCmd = app.add_subcommand("run", "repair, detect symmetry and remesh in one command");
   runCmd->add_option("inputs", runInputs,
-                     "input mesh (OBJ, PLY, OFF, STL); several files or folders run as a batch")->required();
+                     "input mesh (OBJ, PLY, OFF, STL, glTF); several files or folders run as a batch")->required();
   runCmd->add_option("-o,--output", run.output,
-                     "output mesh (.ply, .obj, .off); in a batch a template such as out/{name}.ply")->required();
+                     "output mesh (.ply, .obj, .off, .gltf, .glb); in a batch a template such as out/{name}.ply")->required();
   runCmd->add_option("--render", run.renderFolder,
                      "write before/after pictures (input, plain vs symmetric proxies and results, symmetry deviation) into this folder");
   runCmd->add_option("--summary", summaryPath, "batch: summary JSON (default: summary.json beside the outputs)");
@@ -231,7 +233,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"front", "side", "top", "iso"}))->capture_default_str();
   rendCmd->add_option("--azimuth", rendAzimuth, "camera azimuth in degrees (overrides --view)")->check(CLI::Range(-360.0, 360.0));
   rendCmd->add_option("--elevation", rendElevation, "camera elevation in degrees")->check(CLI::Range(-90.0, 90.0));
-  rendCmd->add_option("--color", rendColor, "proxies (from a proxy map), symmetry (deviation heat map) or none")
+  rendCmd->add_option("--color", rendColor, "proxies (from a proxy map), symmetry (deviation heat map) or none (the vertex colours a mesh has, else grey)")
       ->check(CLI::IsMember({"proxies", "symmetry", "none"}))->capture_default_str();
   rendCmd->add_option("--width", rend.render.view.width, "panel width in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
   rendCmd->add_option("--height", rend.render.view.height, "panel height in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
@@ -247,7 +249,7 @@ int main(int argc, char** argv) {
   bool noHoles = false, noGash = false;
   CLI::App* gen = app.add_subcommand("generate", "write the embedded procedural demo model");
   gen->add_option("model", genModel, "model name: mask")->required()->check(CLI::IsMember({"mask"}));
-  gen->add_option("-o,--output", genOut, "output mesh (.ply, .obj, .off)")->required();
+  gen->add_option("-o,--output", genOut, "output mesh (.ply, .obj, .off, .gltf, .glb)")->required();
   gen->add_option("--faces", genOptions.faces, "approximate face count")->check(CLI::Range(1000, 2000000))->capture_default_str();
   gen->add_option("--noise", genOptions.noise, "normal noise, fraction of the diagonal")->check(CLI::Range(0.0, 0.05))->capture_default_str();
   gen->add_option("--seed", genOptions.seed, "random seed")->capture_default_str();
@@ -358,7 +360,10 @@ int main(int argc, char** argv) {
       meshFormatFromPath(genOut);
       genOptions.holes = !noHoles;
       genOptions.gash = !noGash;
-      writeMeshFile(genOut, makeDemoMask(genOptions));
+      const IndexedMesh mask = makeDemoMask(genOptions);
+      MeshAttributes paint;
+      paint.vertexColors = demoMaskColors(mask);
+      writeMeshFile(genOut, mask, paint);
       return 0;
     }
   } catch (const Error& e) {

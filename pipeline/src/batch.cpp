@@ -60,7 +60,7 @@ std::vector<std::string> expandInputs(const std::vector<std::string>& inputs) {
       std::vector<std::string> found;
       for (const auto& e : fs::directory_iterator(in, ec))
         if (e.is_regular_file() && isMeshFile(e.path())) found.push_back(e.path().string());
-      if (found.empty()) throw InputError(in + ": folder contains no mesh files (.obj, .ply, .off, .stl)");
+      if (found.empty()) throw InputError(in + ": folder contains no mesh files (.obj, .ply, .off, .stl, .gltf, .glb)");
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::exists(in, ec)) {

@@ -7,6 +7,7 @@
 
 #include "symremesh/core/errors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -140,6 +141,28 @@ IndexedMesh makeDemoMask(const DemoModelOptions& options) {
   }
   out.triangles = std::move(mesh.triangles);
   return out;
+}
+
+std::vector<std::array<std::uint8_t, 3>> demoMaskColors(const IndexedMesh& mask) {
+  const BoundingBox box = boundingBox(mask.positions);
+  const Vec3 centre = box.center();
+  const Vec3 half = 0.5 * box.extent().cwiseMax(Vec3::Constant(1e-300));
+  std::vector<std::array<std::uint8_t, 3>> colors;
+  colors.reserve(mask.numVertices());
+  for (const Vec3& p : mask.positions) {
+    // Coordinates in [-1, 1] of the box; |x| keeps the paint symmetric.
+    const double x = std::abs(p.x() - centre.x()) / half.x(), y = (p.y() - centre.y()) / half.y();
+    const double rim = std::min(1.0, std::sqrt(x * x + y * y));
+    Vec3 c = Vec3(190, 130, 70) * (1.0 - 0.45 * rim * rim);                         // bronze
+    const double lips = gauss2(x, y, 0.0, -0.55, 0.22, 0.07);
+    const double shadow = gauss2(x, y, 0.42, 0.3, 0.16, 0.1);
+    c = (1.0 - lips) * c + lips * Vec3(170, 30, 40);                                // lips
+    c = (1.0 - shadow) * c + shadow * Vec3(50, 80, 160);                            // eye shadow
+    colors.push_back({static_cast<std::uint8_t>(std::clamp(c.x(), 0.0, 255.0)),
+                      static_cast<std::uint8_t>(std::clamp(c.y(), 0.0, 255.0)),
+                      static_cast<std::uint8_t>(std::clamp(c.z(), 0.0, 255.0))});
+  }
+  return colors;
 }
 
 }  // namespace symremesh

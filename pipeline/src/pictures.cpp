@@ -56,6 +56,7 @@ void renderMeshFiles(const RenderFilesOptions& o) {
     p.mesh = &meshes[i];
     p.wireframe = o.wireframe;
     if (o.showPlanes) p.planes = o.planes;
+    if (o.color == ColorMode::kNone) p.vertexColors = a.vertexColors;
     if (o.color == ColorMode::kProxies) {
       if (!a.faceColors.empty()) p.faceColors = a.faceColors;
       else if (!a.faceIds.empty()) p.faceColors = proxyColors(a.faceIds);

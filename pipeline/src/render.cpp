@@ -195,6 +195,8 @@ void checkPanel(const RenderPanel& panel) {
   const IndexedMesh& mesh = *panel.mesh;
   require(panel.faceColors.empty() || panel.faceColors.size() == mesh.numFaces(),
           "render: faceColors must hold one colour per face");
+  require(panel.vertexColors.empty() || panel.vertexColors.size() == mesh.numVertices(),
+          "render: vertexColors must hold one colour per vertex");
   require(panel.vertexValues.empty() || panel.vertexValues.size() == mesh.numVertices(),
           "render: vertexValues must hold one value per vertex");
   require(std::isfinite(panel.valueMax) && panel.valueMax >= 0.0f,
@@ -301,7 +303,8 @@ class PanelRasterizer {
       light = (camera_.toEye() + 0.6 * camera_.up() - 0.5 * camera_.right()).normalized();
     }
     const bool byFace = !panel_.faceColors.empty();
-    const bool byValue = !byFace && !panel_.vertexValues.empty();
+    const bool byVertexColor = !byFace && !panel_.vertexColors.empty();
+    const bool byValue = !byFace && !byVertexColor && !panel_.vertexValues.empty();
     const double top = byValue ? valueTop(panel_, options_.valuePercentile) : 1.0;
     const double halfWire = 0.5 * options_.wireWidth;
     for (int y = 0; y < height_; ++y) {
@@ -317,16 +320,24 @@ class PanelRasterizer {
         Rgb base = options_.grey;
         if (byFace) {
           base = panel_.faceColors[f];
-        } else if (byValue) {
+        } else if (byVertexColor || byValue) {
           double w[3] = {l[0], l[1], l[2]};
           if (!camera_.orthographic()) {  // perspective-correct: weights l_i / z_i, normalised
             double sum = 0.0;
             for (int i = 0; i < 3; ++i) sum += (w[i] = l[i] * screen_[t[i]].z());
             for (double& wi : w) wi /= sum;
           }
-          double value = 0.0;
-          for (int i = 0; i < 3; ++i) value += w[i] * panel_.vertexValues[t[i]];
-          base = heatColor(value / top);
+          if (byVertexColor) {
+            for (int c = 0; c < 3; ++c) {
+              double value = 0.0;
+              for (int i = 0; i < 3; ++i) value += w[i] * panel_.vertexColors[t[i]][c];
+              base[c] = static_cast<std::uint8_t>(std::clamp(value, 0.0, 255.0) + 0.5);
+            }
+          } else {
+            double value = 0.0;
+            for (int i = 0; i < 3; ++i) value += w[i] * panel_.vertexValues[t[i]];
+            base = heatColor(value / top);
+          }
         }
 
         // Flat Lambert shading, two-sided (repaired meshes may still have open, flipped parts).

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -462,6 +463,24 @@ RepairResult repairMesh(const IndexedMesh& soup, const RepairOptions& options) {
     report.reorientedFaces += static_cast<long>(flip.size());
   }
   mesh.remove_property_map(fcc);
+
+  // 6. Where each vertex came from: its point is exactly its weld representative's position (the
+  //    orientation and the non-manifold splits copy points), and no two representatives share one.
+  std::unordered_map<std::array<long long, 3>, int, CellHash> sourceOf;
+  sourceOf.reserve(newIndex.size());
+  auto positionKey = [](const Vec3& p) {
+    std::array<long long, 3> key;
+    std::memcpy(key.data(), p.data(), sizeof key);
+    return key;
+  };
+  for (std::size_t i = 0; i < newIndex.size(); ++i)
+    if (newIndex[i] >= 0) sourceOf.emplace(positionKey(soup.positions[i]), static_cast<int>(i));
+  result.weldedInto = rep;
+  result.vertexSource.reserve(mesh.number_of_vertices());
+  for (auto v : mesh.vertices()) {
+    const auto it = sourceOf.find(positionKey(toVec3(mesh.point(v))));
+    result.vertexSource.push_back(it == sourceOf.end() ? -1 : it->second);
+  }
   report.outputVertices = static_cast<long>(mesh.number_of_vertices());
   report.outputFaces = static_cast<long>(mesh.number_of_faces());
   if (mesh.number_of_faces() == 0) throw InputError("no usable faces after repair");

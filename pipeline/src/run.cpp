@@ -1,10 +1,11 @@
-// The pipeline. Phases: check outputs → read → repair → planes → remesh → write → evaluate →
-// report. Outputs are written only after every computation succeeded, each atomically.
+// The pipeline. Phases: check outputs → read → repair → planes → remesh → attributes → write →
+// evaluate → report. Outputs are written only after every computation succeeded, each atomically.
 #include "symremesh/pipeline/run.h"
 
 #include "symremesh/core/errors.h"
 #include "symremesh/core/surface_mesh.h"
 #include "symremesh/pipeline/atomic_file.h"
+#include "symremesh/pipeline/attribute_transfer.h"
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/pictures.h"
 #include "symremesh/pipeline/planes_file.h"
@@ -184,7 +185,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   // Read and repair.
   Clock::time_point t0 = Clock::now();
   reportProgress(progress, "read", 0.0);
-  const IndexedMesh soup = readMeshFile(o.input);
+  MeshAttributes soupAttributes;
+  const IndexedMesh soup = readMeshFile(o.input, soupAttributes);
+  for (const std::string& w : soupAttributes.warnings) say("warning: " + o.input + ": " + w);
   timings.push_back({"read", secondsSince(t0)});
   t0 = Clock::now();
   reportProgress(progress, "repair", 0.0);
@@ -200,6 +203,7 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   say(repaired.report.summary());
   report["repair"] = toJson(repaired.report);
   const IndexedMesh input = toIndexedMesh(repaired.mesh);
+  const MeshAttributes inputAttributes = o.attributes ? repairedAttributes(soupAttributes, repaired) : MeshAttributes{};
 
   // Planes.
   std::vector<SymmetryPlane> planes;
@@ -338,9 +342,23 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
     timings.push_back({"pictures", secondsSince(t0)});
   }
 
+  // Vertex colours and normals, from the input at the output's vertices.
+  AttributeTransferResult carried;
+  if (o.remesh && (!inputAttributes.vertexColors.empty() || !inputAttributes.vertexNormals.empty())) {
+    t0 = Clock::now();
+    reportProgress(progress, "attributes", 0.0);
+    carried = transferAttributes(input, inputAttributes, output, plainPlanes(planes));
+    timings.push_back({"attributes", secondsSince(t0)});
+  }
+  report["attributes"] = {{"colors", !carried.attributes.vertexColors.empty()},
+                          {"normals", !carried.attributes.vertexNormals.empty()},
+                          {"mirrored_normals", carried.mirroredNormals},
+                          {"dropped", !o.attributes && (!soupAttributes.vertexColors.empty() ||
+                                                        !soupAttributes.vertexNormals.empty())}};
+
   // Write (each atomically; only now that everything has succeeded).
   t0 = Clock::now();
-  if (o.remesh) writeMeshFile(o.output, output);
+  if (o.remesh) writeMeshFile(o.output, output, carried.attributes);
   if (!o.proxyMap.empty() && o.remesh) {
     const Partition& part = remeshed.partition.partition;
     MeshAttributes a;

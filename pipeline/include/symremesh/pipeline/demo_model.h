@@ -6,7 +6,9 @@
 
 #include "symremesh/core/types.h"
 
+#include <array>
 #include <cstdint>
+#include <vector>
 
 namespace symremesh {
 
@@ -22,5 +24,10 @@ struct DemoModelOptions {
 };
 
 IndexedMesh makeDemoMask(const DemoModelOptions& options = {});
+
+// A painted look for the mask, one sRGB colour per vertex as a smooth function of position,
+// mirror-symmetric about x = 0: bronze, darker towards the rim, with red lips and blue eye shadow
+// (what `symremesh generate mask` writes, so the attribute transfer shows in `make demo`).
+std::vector<std::array<std::uint8_t, 3>> demoMaskColors(const IndexedMesh& mask);
 
 }  // namespace symremesh

@@ -12,7 +12,7 @@
 namespace symremesh {
 
 enum class ColorMode {
-  kNone,      // flat grey
+  kNone,      // the file's vertex colours when it has them, else flat grey
   kProxies,   // per-face colours of a proxy map (its colours, or a colour per "proxy" id)
   kSymmetry,  // per-vertex distance to the reflected surface (the first plane), blue = symmetric
 };

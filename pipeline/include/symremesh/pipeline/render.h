@@ -63,11 +63,13 @@ struct RenderOptions {
 };
 
 // One mesh of a picture. The colour mode follows from what is given: faceColors (one per face)
-// wins, else vertexValues (one per vertex, interpolated over each face and mapped by heatColor),
-// else the plain grey of the options. Every colour is then scaled by the flat shading.
+// wins, else vertexColors (one per vertex, interpolated over each face), else vertexValues (one
+// per vertex, interpolated over each face and mapped by heatColor), else the plain grey of the
+// options. Every colour is then scaled by the flat shading.
 struct RenderPanel {
   const IndexedMesh* mesh = nullptr;  // not owned; must outlive the render call
   std::vector<Rgb> faceColors;
+  std::vector<Rgb> vertexColors;    // e.g. a scan's colours
   std::vector<float> vertexValues;  // >= 0, e.g. symmetry deviation; finite
   float valueMax = 0.0f;            // value drawn red (0 = the valuePercentile quantile)
   bool wireframe = false;           // draw the triangle edges of the visible faces

@@ -11,6 +11,7 @@
 #include "symremesh/core/types.h"
 
 #include <string>
+#include <vector>
 
 namespace symremesh {
 
@@ -42,6 +43,9 @@ struct RepairReport {
 struct RepairResult {
   SurfaceMesh mesh;
   RepairReport report;
+  // Where the vertices came from, for carrying per-vertex attributes through the repair:
+  std::vector<int> weldedInto;    // per soup vertex, the soup vertex it was welded into (itself if kept)
+  std::vector<int> vertexSource;  // per mesh vertex (in toIndexedMesh's order), the soup vertex it is
 };
 
 // Throws InputError when nothing usable remains (e.g. all faces degenerate).

@@ -1,5 +1,5 @@
 // The pipeline of `symremesh run`, `remesh` and `detect`: read → repair → planes (detected, given
-// or none) → remesh → write (atomically) → evaluate → report. The CLI fills RunOptions and prints;
+// or none) → remesh → attributes → write (atomically) → evaluate → report. The CLI fills RunOptions and prints;
 // this function does the work and reports through callbacks.
 #pragma once
 
@@ -44,6 +44,8 @@ struct RunOptions {
   bool overwrite = false;       // replace existing output files (--force)
   bool remesh = true;           // false: detect only
   bool evaluate = true;         // evaluate the result against the input (in the report)
+  bool attributes = true;       // carry the input's vertex colours and normals to the output
+                                // (attribute_transfer.h); false: drop them (--no-attributes)
   PlaneSource planeSource = PlaneSource::kDetect;
   TargetKind target = TargetKind::kProxies;
   int targetFaces = 0;          // for kFaces (>= 4)
@@ -60,7 +62,8 @@ struct RunResult {
   std::vector<SymmetryPlane> planes;  // the planes used (or detected)
 };
 
-// One-line messages for the user (repair summary, warnings), never ends with a newline.
+// One-line messages for the user (repair summary, warnings, the reader's among them), never ends
+// with a newline.
 using LogCallback = std::function<void(const std::string& line)>;
 
 // Checks every output path first (OutputError before any work), then runs. Throws the typed
