@@ -1,7 +1,7 @@
 symremesh_add_test(pipeline_tests
   SOURCES mesh_io_test.cpp atomic_file_test.cpp repair_test.cpp evaluate_test.cpp
           planes_file_test.cpp demo_model_test.cpp render_test.cpp triangle_tree_test.cpp
-          morton_test.cpp
+          morton_test.cpp gltf_io_test.cpp attribute_transfer_test.cpp
   LIBS symremesh_pipeline)
 
 # The executable as users run it.

@@ -660,3 +660,40 @@ TEST_F(Cli, DISABLED_HostileFanRunsThroughRemesh) {
   const Outcome o = run("run " + m.fan + " -o " + path("fan-out.ply"), addressSpaceLimit(n));
   EXPECT_TRUE(o.code == 0 || o.code == 3) << o.code << "\n" << o.err;
 }
+
+// glTF in and out: the painted demo mask as .gltf, a skipped points primitive shown as a warning,
+// colours carried to the output (or dropped with --no-attributes), broken files exit 3.
+TEST_F(Cli, GltfInAndOutKeepsColoursAndWarnsAboutSkippedPrimitives) {
+  ASSERT_EQ(run("generate mask --faces 3000 -o " + path("mask.gltf")).code, 0);
+  nlohmann::json doc = nlohmann::json::parse(slurp(path("mask.gltf")));
+  nlohmann::json& prims = doc["meshes"][0]["primitives"];
+  ASSERT_TRUE(prims[0]["attributes"].contains("COLOR_0"));
+  prims.push_back({{"attributes", {{"POSITION", prims[0]["attributes"]["POSITION"]}}}, {"mode", 0}});
+  write("points.gltf", doc.dump());
+  const std::string fast = " --faces 300 --grid 64";
+  const Outcome o = run("run " + path("points.gltf") + " -o " + path("out.glb") + fast);
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("warning: " + path("points.gltf") + ": glTF mesh 0 primitive 1 skipped: points"),
+            std::string::npos) << o.err;
+  EXPECT_EQ(slurp(path("out.glb")).substr(0, 4), "glTF");
+
+  EXPECT_EQ(run("run " + path("mask.gltf") + " -o " + path("colour.ply") + fast).code, 0);
+  const std::string ply = slurp(path("colour.ply"));
+  EXPECT_NE(ply.substr(0, ply.find("end_header")).find("property uchar red"), std::string::npos);
+  EXPECT_EQ(run("run " + path("mask.gltf") + " -o " + path("grey.ply") + fast + " --no-attributes").code, 0);
+  const std::string grey = slurp(path("grey.ply"));
+  EXPECT_EQ(grey.substr(0, grey.find("end_header")).find("red"), std::string::npos);
+
+  // Broken: a truncated GLB, an accessor beyond its view, an external buffer outside the folder.
+  const std::string glb = slurp(path("out.glb"));
+  write("cut.glb", glb.substr(0, glb.size() - 40));
+  expectFailure("run " + path("cut.glb") + " -o " + path("never.ply"), 3, path("cut.glb"), path("never.ply"));
+  nlohmann::json bad = nlohmann::json::parse(slurp(path("mask.gltf")));
+  bad["accessors"][0]["count"] = bad["accessors"][0]["count"].get<long>() + 1;
+  write("bad.gltf", bad.dump());
+  expectFailure("run " + path("bad.gltf") + " -o " + path("never.glb"), 3, "holds at most", path("never.glb"));
+  bad = nlohmann::json::parse(slurp(path("mask.gltf")));
+  bad["buffers"][0]["uri"] = "../../etc/passwd";
+  write("escape.gltf", bad.dump());
+  expectFailure("run " + path("escape.gltf") + " -o " + path("never.glb"), 3, path("escape.gltf"), path("never.glb"));
+}
