@@ -344,7 +344,8 @@ TEST_F(MeshIo, FuzzRegressionInputsKeepTheReadersPromises) {
   const std::pair<const char*, MeshFormat> formats[] = {{"obj", MeshFormat::kObj},
                                                         {"ply", MeshFormat::kPly},
                                                         {"off", MeshFormat::kOff},
-                                                        {"stl", MeshFormat::kStl}};
+                                                        {"stl", MeshFormat::kStl},
+                                                        {"gltf", MeshFormat::kGltf}};
   std::size_t inputs = 0;
   for (const auto& [folder, format] : formats) {
     const fs::path dir = fs::path(SYMREMESH_FUZZ_REGRESSIONS) / folder;
@@ -380,4 +381,57 @@ TEST_F(MeshIo, QuotedFileTextIsPrintable) {
             "mem: line 2: expected a number, found '?[2Jx'");
   EXPECT_EQ(inputErrorOf("ply\nformat \x1b]0;owned\x07 1.0\nend_header\n", MeshFormat::kPly),
             "mem: unknown PLY format '?]0;owned?'");
+}
+
+// Vertex colours and normals: PLY and OBJ round trips, the read variants (PLY float colours and
+// alpha, OBJ `v x y z r g b` and `f v//vn`), and partial attributes dropped.
+TEST_F(MeshIo, VertexColoursAndNormalsRoundTripThroughPlyAndObj) {
+  const IndexedMesh mesh = test::symmetricBlob(1);
+  MeshAttributes a;
+  for (const Vec3& p : mesh.positions) {
+    a.vertexColors.push_back({static_cast<std::uint8_t>(128 + 100 * p.x()), 20, 230});
+    a.vertexNormals.push_back(p.normalized().cast<float>());
+  }
+  for (const char* name : {"c.ply", "c.obj"}) {
+    writeMeshFile(path(name), mesh, a);
+    MeshAttributes b;
+    expectSameMesh(mesh, readMeshFile(path(name), b), 0.0);
+    EXPECT_EQ(b.vertexColors, a.vertexColors) << name;
+    ASSERT_EQ(b.vertexNormals.size(), a.vertexNormals.size()) << name;
+    for (std::size_t v = 0; v < a.vertexNormals.size(); ++v)
+      EXPECT_LE((b.vertexNormals[v] - a.vertexNormals[v]).norm(), 1e-6f) << name;
+  }
+  // OFF keeps no attributes.
+  writeMeshFile(path("c.off"), mesh, a);
+  MeshAttributes none;
+  readMeshFile(path("c.off"), none);
+  EXPECT_TRUE(none.vertexColors.empty());
+
+  writeText(path("f.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "property float red\nproperty float green\nproperty float blue\nproperty float alpha\n"
+            "property float nx\nproperty float ny\nproperty float nz\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0 1 0 0.5 1 0 0 2\n1 0 0 0 1 0 1 0 0 1\n0 1 0 0 0 1 0.5 0 0 1\n3 0 1 2\n");
+  MeshAttributes f;
+  readMeshFile(path("f.ply"), f);
+  ASSERT_EQ(f.vertexColors.size(), 3u);
+  EXPECT_EQ(f.vertexColors[0], (std::array<std::uint8_t, 3>{255, 0, 128}));
+  EXPECT_EQ(f.vertexNormals[0], Vec3f(0, 0, 1));  // normalized
+
+  writeText(path("v.obj"), "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\n");
+  MeshAttributes o;
+  readMeshFile(path("v.obj"), o);
+  ASSERT_EQ(o.vertexColors.size(), 3u);
+  EXPECT_EQ(o.vertexColors[1], (std::array<std::uint8_t, 3>{0, 255, 0}));
+  ASSERT_EQ(o.vertexNormals.size(), 3u);
+  EXPECT_EQ(o.vertexNormals[2], Vec3f(0, 0, 1));
+  // A vertex without a colour, a corner without a normal: neither is kept.
+  writeText(path("p.obj"), "v 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0 0 0 1\nvn 0 0 1\nf 1//1 2 3//1\n");
+  MeshAttributes p;
+  readMeshFile(path("p.obj"), p);
+  EXPECT_TRUE(p.vertexColors.empty());
+  EXPECT_TRUE(p.vertexNormals.empty());
+  EXPECT_EQ(fuzz::checkMeshReader(readBytes(path("v.obj")), MeshFormat::kObj), "");
+  EXPECT_EQ(fuzz::checkMeshReader(readBytes(path("f.ply")), MeshFormat::kPly), "");
 }
