@@ -359,7 +359,7 @@ TEST_F(GltfIo, ReadsAssimpsGlbAndAssimpReadsOurs) {
 
   MeshAttributes attributes = blobAttributes(mesh);
   writeMeshFile(path("ours.glb"), mesh, attributes);
-  const auto [read, info] = run("assimp info -r " + path("ours.glb"));
+  const auto [read, info] = run("assimp info " + path("ours.glb") + " -r");
   ASSERT_TRUE(read) << info;
   std::smatch vertices, faces;
   ASSERT_TRUE(std::regex_search(info, vertices, std::regex("Vertices:\\s+(\\d+)"))) << info;
