@@ -25,9 +25,11 @@ struct CellHash {
 // The output vertices in cells of the tolerance's size: the vertex within `tol` of a point, if any.
 class VertexHash {
  public:
-  VertexHash(const std::vector<Vec3>& points, double tol, double cell) : points_(points), cell_(cell), tol2_(tol * tol) {
+  VertexHash(const std::vector<Vec3>& points, double tol, double cell)
+      : points_(points), cell_(cell), tol2_(tol * tol) {
     cells_.reserve(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) cells_[cellOf(points[i])].push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      cells_[cellOf(points[i])].push_back(static_cast<int>(i));
   }
   int near(const Vec3& p) const {
     const auto c = cellOf(p);
@@ -52,7 +54,9 @@ class VertexHash {
  private:
   std::array<long long, 3> cellOf(const Vec3& p) const {
     // Clamped: far points share the outermost cells rather than overflow.
-    auto index = [this](double x) { return static_cast<long long>(std::clamp(std::floor(x / cell_), -1e18, 1e18)); };
+    auto index = [this](double x) {
+      return static_cast<long long>(std::clamp(std::floor(x / cell_), -1e18, 1e18));
+    };
     return {index(p.x()), index(p.y()), index(p.z())};
   }
   const std::vector<Vec3>& points_;
@@ -61,23 +65,31 @@ class VertexHash {
   std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> cells_;
 };
 
-std::uint8_t roundedByte(double v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0) + 0.5); }
+std::uint8_t roundedByte(double v) {
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0) + 0.5);
+}
 
 }  // namespace
 
 void AttributeTransferOptions::validate() const {
   if (!(mirrorTolerance >= 0.0 && mirrorTolerance <= 1e-3)) {
-    throw UsageError("the attribute transfer's mirror tolerance must be in [0, 1e-3] of the bounding-box diagonal");
+    throw UsageError(
+        "the attribute transfer's mirror tolerance must be in [0, 1e-3] of the bounding-box "
+        "diagonal");
   }
 }
 
-AttributeTransferResult transferAttributes(const IndexedMesh& input, const MeshAttributes& inputAttributes,
-                                           const IndexedMesh& output, const std::vector<Plane>& planes,
+AttributeTransferResult transferAttributes(const IndexedMesh& input,
+                                           const MeshAttributes& inputAttributes,
+                                           const IndexedMesh& output,
+                                           const std::vector<Plane>& planes,
                                            const AttributeTransferOptions& options) {
   options.validate();
   AttributeTransferResult result;
-  const bool colors = !inputAttributes.vertexColors.empty() && inputAttributes.vertexColors.size() == input.numVertices();
-  const bool normals = !inputAttributes.vertexNormals.empty() && inputAttributes.vertexNormals.size() == input.numVertices();
+  const bool colors = !inputAttributes.vertexColors.empty() &&
+                      inputAttributes.vertexColors.size() == input.numVertices();
+  const bool normals = !inputAttributes.vertexNormals.empty() &&
+                       inputAttributes.vertexNormals.size() == input.numVertices();
   if ((!colors && !normals) || input.triangles.empty() || output.positions.empty()) return result;
   MeshAttributes& out = result.attributes;
   const std::size_t n = output.numVertices();
@@ -105,7 +117,8 @@ AttributeTransferResult transferAttributes(const IndexedMesh& input, const MeshA
         for (int j = 0; j < 3; ++j) m += w[j] * inputAttributes.vertexNormals[t[j]].cast<double>();
         // Opposite normals at a crease can cancel: fall back on the triangle's own normal.
         if (!(m.norm() > 1e-6)) {
-          m = (input.positions[t[1]] - input.positions[t[0]]).cross(input.positions[t[2]] - input.positions[t[0]]);
+          m = (input.positions[t[1]] - input.positions[t[0]])
+                  .cross(input.positions[t[2]] - input.positions[t[0]]);
           if (m.dot(inputAttributes.vertexNormals[t[0]].cast<double>()) < 0.0) m = -m;
         }
         out.vertexNormals[v] = m.normalized().cast<float>();
@@ -158,7 +171,9 @@ MeshAttributes repairedAttributes(const MeshAttributes& soup, const RepairResult
   for (std::size_t i = 0; i < soupVertices; ++i) {
     const int r = repaired.weldedInto[i];
     ++members[r];
-    if (colors) colorSum[r] += Vec3(soup.vertexColors[i][0], soup.vertexColors[i][1], soup.vertexColors[i][2]);
+    if (colors)
+      colorSum[r] +=
+          Vec3(soup.vertexColors[i][0], soup.vertexColors[i][1], soup.vertexColors[i][2]);
     if (normals) normalSum[r] += soup.vertexNormals[i].cast<double>();
   }
   for (int source : repaired.vertexSource) {
@@ -170,7 +185,8 @@ MeshAttributes repairedAttributes(const MeshAttributes& soup, const RepairResult
     if (normals) {
       // Opposite normals welded together (a two-sided sheet) cancel: keep the representative's.
       const Vec3 m = normalSum[s];
-      out.vertexNormals.push_back(m.norm() > 1e-6 ? m.normalized().cast<float>() : soup.vertexNormals[s]);
+      out.vertexNormals.push_back(m.norm() > 1e-6 ? m.normalized().cast<float>()
+                                                  : soup.vertexNormals[s]);
     }
   }
   return out;

@@ -3,13 +3,15 @@
 // them is checked here first, because tinygltf trusts accessors: an accessor's count x stride must
 // lie within its buffer view and the view within its buffer, and the merged result must stay within
 // 32 bytes per input byte (nodes may instance one mesh many times). External files are read only
-// from the file's own folder, through our filesystem callbacks (tinygltf's own would read anywhere).
+// from the file's own folder, through our filesystem callbacks (tinygltf's own would read
+// anywhere).
 #define TINYGLTF_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #define TINYGLTF_NO_FS
 #include <fstream>  // tinygltf uses it even without its filesystem callbacks
+
 #include <tiny_gltf.h>
 
 #include "gltf_io.h"
@@ -53,7 +55,8 @@ bool insideFolder(const std::string& path, const Folder& folder) {
   std::error_code ec;
   const fs::path canon = fs::weakly_canonical(path, ec);
   if (ec) return false;
-  const auto [end, _] = std::mismatch(folder.root.begin(), folder.root.end(), canon.begin(), canon.end());
+  const auto [end, _] =
+      std::mismatch(folder.root.begin(), folder.root.end(), canon.begin(), canon.end());
   return end == folder.root.end() && fs::is_regular_file(canon, ec);
 }
 
@@ -61,9 +64,12 @@ bool fileExists(const std::string& path, void* user) {
   return insideFolder(path, *static_cast<Folder*>(user));
 }
 
-std::string expandPath(const std::string& path, void*) { return path; }
+std::string expandPath(const std::string& path, void*) {
+  return path;
+}
 
-bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                   void* user) {
   if (!insideFolder(path, *static_cast<Folder*>(user))) {
     if (err) *err = "outside the file's folder";
     return false;
@@ -83,8 +89,8 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
 }
 
 // Images are not needed: accept them undecoded.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-               void*) {
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+               const unsigned char*, int, void*) {
   return true;
 }
 
@@ -110,8 +116,10 @@ AccessorView viewAccessor(const tinygltf::Model& model, int index, const std::st
     throw InputError(name + ": " + what + " accessor " + std::to_string(index) + " does not exist");
   }
   const tinygltf::Accessor& a = model.accessors[index];
-  if (a.sparse.isSparse) throw Unsupported{what + " accessor " + std::to_string(index) + " is sparse"};
-  if (a.bufferView < 0) throw Unsupported{what + " accessor " + std::to_string(index) + " has no buffer view"};
+  if (a.sparse.isSparse)
+    throw Unsupported{what + " accessor " + std::to_string(index) + " is sparse"};
+  if (a.bufferView < 0)
+    throw Unsupported{what + " accessor " + std::to_string(index) + " has no buffer view"};
   if (a.bufferView >= static_cast<int>(model.bufferViews.size())) {
     throw InputError(name + ": accessor " + std::to_string(index) + " names buffer view " +
                      std::to_string(a.bufferView) + ", which does not exist");
@@ -128,46 +136,74 @@ AccessorView viewAccessor(const tinygltf::Model& model, int index, const std::st
                      std::to_string(v.byteLength) + " bytes at " + std::to_string(v.byteOffset) +
                      ") runs past its buffer of " + std::to_string(buffer.size()) + " bytes");
   }
-  const int componentSize = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
+  const int componentSize =
+      tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
   const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
   if (componentSize <= 0 || components <= 0) {
-    throw InputError(name + ": accessor " + std::to_string(index) + " has an unknown component type or type");
+    throw InputError(name + ": accessor " + std::to_string(index) +
+                     " has an unknown component type or type");
   }
   const std::size_t elementSize = static_cast<std::size_t>(componentSize) * components;
   const std::size_t stride = v.byteStride == 0 ? elementSize : v.byteStride;
   if (stride < elementSize) {
     throw InputError(name + ": buffer view " + std::to_string(a.bufferView) + " has a stride of " +
-                     std::to_string(stride) + " bytes, less than accessor " + std::to_string(index) +
-                     "'s elements of " + std::to_string(elementSize));
+                     std::to_string(stride) + " bytes, less than accessor " +
+                     std::to_string(index) + "'s elements of " + std::to_string(elementSize));
   }
   // count x stride within the view: the last element ends at offset + (count - 1) x stride + size.
   const std::size_t room = v.byteLength >= a.byteOffset ? v.byteLength - a.byteOffset : 0;
   const std::size_t most = room >= elementSize ? (room - elementSize) / stride + 1 : 0;
   if (a.count > most) {
-    throw InputError(name + ": accessor " + std::to_string(index) + " declares " + std::to_string(a.count) +
-                     " elements but its buffer view holds at most " + std::to_string(most));
+    throw InputError(name + ": accessor " + std::to_string(index) + " declares " +
+                     std::to_string(a.count) + " elements but its buffer view holds at most " +
+                     std::to_string(most));
   }
-  if (a.count > INT_MAX) throw InputError(name + ": accessor " + std::to_string(index) + " has more than 2^31 - 1 elements");
-  return {buffer.data() + v.byteOffset + a.byteOffset, a.count, stride, a.componentType, components, a.normalized};
+  if (a.count > INT_MAX)
+    throw InputError(name + ": accessor " + std::to_string(index) +
+                     " has more than 2^31 - 1 elements");
+  return {buffer.data() + v.byteOffset + a.byteOffset,
+          a.count,
+          stride,
+          a.componentType,
+          components,
+          a.normalized};
 }
 
 // Component k of element i as a double; normalized integers map to [0, 1] (or [-1, 1]).
 double component(const AccessorView& view, std::size_t i, int k) {
   const unsigned char* p = view.data + i * view.stride;
   switch (view.componentType) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p + 4 * k, 4); return f; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { const double b = p[k]; return view.normalized ? b / 255.0 : b; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t s; std::memcpy(&s, p + 2 * k, 2); return view.normalized ? s / 65535.0 : s;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float f;
+      std::memcpy(&f, p + 4 * k, 4);
+      return f;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t u; std::memcpy(&u, p + 4 * k, 4); return u; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+      const double b = p[k];
+      return view.normalized ? b / 255.0 : b;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t s;
+      std::memcpy(&s, p + 2 * k, 2);
+      return view.normalized ? s / 65535.0 : s;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t u;
+      std::memcpy(&u, p + 4 * k, 4);
+      return u;
+    }
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      std::int8_t b; std::memcpy(&b, p + k, 1); return view.normalized ? std::max(b / 127.0, -1.0) : b;
+      std::int8_t b;
+      std::memcpy(&b, p + k, 1);
+      return view.normalized ? std::max(b / 127.0, -1.0) : b;
     }
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t s; std::memcpy(&s, p + 2 * k, 2); return view.normalized ? std::max(s / 32767.0, -1.0) : s;
+      std::int16_t s;
+      std::memcpy(&s, p + 2 * k, 2);
+      return view.normalized ? std::max(s / 32767.0, -1.0) : s;
     }
-    default: return 0.0;
+    default:
+      return 0.0;
   }
 }
 
@@ -180,16 +216,20 @@ Eigen::Matrix4d localTransform(const tinygltf::Node& node, int index, const std:
       for (int r = 0; r < 4; ++r) m(r, c) = node.matrix[4 * c + r];  // column-major
   } else {
     Eigen::Affine3d t = Eigen::Affine3d::Identity();
-    if (node.translation.size() == 3) t.translate(Vec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.translation.size() == 3)
+      t.translate(Vec3(node.translation[0], node.translation[1], node.translation[2]));
     if (node.rotation.size() == 4) {
       Eigen::Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
-      if (!(q.norm() > 0.0)) throw InputError(name + ": node " + std::to_string(index) + " has a zero rotation");
+      if (!(q.norm() > 0.0))
+        throw InputError(name + ": node " + std::to_string(index) + " has a zero rotation");
       t.rotate(q.normalized());
     }
     if (node.scale.size() == 3) t.scale(Vec3(node.scale[0], node.scale[1], node.scale[2]));
     m = t.matrix();
   }
-  if (!m.allFinite()) throw InputError(name + ": node " + std::to_string(index) + " has a transform that is not finite");
+  if (!m.allFinite())
+    throw InputError(name + ": node " + std::to_string(index) +
+                     " has a transform that is not finite");
   return m;
 }
 
@@ -209,7 +249,8 @@ std::vector<Instance> sceneInstances(const tinygltf::Model& model, const std::st
   }
   if (scene < 0) {
     // No scene: every mesh once, untransformed.
-    for (std::size_t m = 0; m < model.meshes.size(); ++m) out.push_back({static_cast<int>(m), Eigen::Matrix4d::Identity()});
+    for (std::size_t m = 0; m < model.meshes.size(); ++m)
+      out.push_back({static_cast<int>(m), Eigen::Matrix4d::Identity()});
     return out;
   }
   std::vector<char> visited(model.nodes.size(), 0);
@@ -222,24 +263,28 @@ std::vector<Instance> sceneInstances(const tinygltf::Model& model, const std::st
     if (n < 0 || n >= static_cast<int>(model.nodes.size())) {
       throw InputError(name + ": node " + std::to_string(n) + " does not exist");
     }
-    if (visited[n]) throw InputError(name + ": node " + std::to_string(n) + " is reached twice (the nodes are not a tree)");
+    if (visited[n])
+      throw InputError(name + ": node " + std::to_string(n) +
+                       " is reached twice (the nodes are not a tree)");
     visited[n] = 1;
     const tinygltf::Node& node = model.nodes[n];
     const Eigen::Matrix4d world = parent * localTransform(node, n, name);
     if (node.mesh >= 0) {
       if (node.mesh >= static_cast<int>(model.meshes.size())) {
-        throw InputError(name + ": node " + std::to_string(n) + " names mesh " + std::to_string(node.mesh) +
-                         ", which does not exist");
+        throw InputError(name + ": node " + std::to_string(n) + " names mesh " +
+                         std::to_string(node.mesh) + ", which does not exist");
       }
       out.push_back({node.mesh, world});
     }
-    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.emplace_back(*it, world);
+    for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+      stack.emplace_back(*it, world);
   }
   return out;
 }
 
 // The triangles of a primitive's index list (or of 0 ... count - 1 without one) in its mode.
-std::vector<std::array<int, 3>> primitiveTriangles(const std::vector<std::uint32_t>& idx, int mode) {
+std::vector<std::array<int, 3>> primitiveTriangles(const std::vector<std::uint32_t>& idx,
+                                                   int mode) {
   std::vector<std::array<int, 3>> out;
   auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     out.push_back({static_cast<int>(a), static_cast<int>(b), static_cast<int>(c)});
@@ -265,11 +310,16 @@ std::size_t triangleCount(std::size_t indices, int mode) {
 
 std::string modeName(int mode) {
   switch (mode) {
-    case TINYGLTF_MODE_POINTS: return "points";
-    case TINYGLTF_MODE_LINE: return "lines";
-    case TINYGLTF_MODE_LINE_LOOP: return "a line loop";
-    case TINYGLTF_MODE_LINE_STRIP: return "a line strip";
-    default: return "mode " + std::to_string(mode);
+    case TINYGLTF_MODE_POINTS:
+      return "points";
+    case TINYGLTF_MODE_LINE:
+      return "lines";
+    case TINYGLTF_MODE_LINE_LOOP:
+      return "a line loop";
+    case TINYGLTF_MODE_LINE_STRIP:
+      return "a line strip";
+    default:
+      return "mode " + std::to_string(mode);
   }
 }
 
@@ -288,8 +338,9 @@ std::uint8_t colorByte(double v) {
   return static_cast<std::uint8_t>(std::min(v, 1.0) * 255.0 + 0.5);
 }
 
-void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim, const Instance& instance,
-                  const std::string& name, std::uint64_t maxBytes, MergedMesh& merged) {
+void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                  const Instance& instance, const std::string& name, std::uint64_t maxBytes,
+                  MergedMesh& merged) {
   // 1. Mode and the accessors, all checked before anything is allocated.
   if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
       prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -305,13 +356,15 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
   bool hasNormals = false, hasColors = false;
   if (const auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
     nrm = viewAccessor(model, it->second, name, "NORMAL");
-    hasNormals = nrm.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && nrm.components == 3 && nrm.count == pos.count;
+    hasNormals = nrm.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && nrm.components == 3 &&
+                 nrm.count == pos.count;
   }
   if (const auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
     col = viewAccessor(model, it->second, name, "COLOR_0");
     const bool type = col.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
                       ((col.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                        col.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) && col.normalized);
+                        col.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
+                       col.normalized);
     hasColors = type && (col.components == 3 || col.components == 4) && col.count == pos.count;
   }
   AccessorView ind;
@@ -329,21 +382,25 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
   const std::size_t triangles = triangleCount(indexCount, prim.mode);
 
   // 2. The bound on the result: instances repeat a mesh without repeating its bytes.
-  const std::uint64_t bytes = pos.count * (sizeof(Vec3) + sizeof(Vec3f) + 3) + (indexCount + 3 * triangles) * sizeof(int);
+  const std::uint64_t bytes =
+      pos.count * (sizeof(Vec3) + sizeof(Vec3f) + 3) + (indexCount + 3 * triangles) * sizeof(int);
   if (merged.bytes + bytes > maxBytes) {
     throw InputError(name + ": the scene's meshes and their instances need more than " +
                      std::to_string(kMaxResultBytesPerInputByte) + " bytes per byte of the file");
   }
   merged.bytes += bytes;
-  if (merged.mesh.positions.size() + pos.count > INT_MAX) throw InputError(name + ": more than 2^31 - 1 vertices");
+  if (merged.mesh.positions.size() + pos.count > INT_MAX)
+    throw InputError(name + ": more than 2^31 - 1 vertices");
 
   // 3. Indices.
   std::vector<std::uint32_t> idx(indexCount);
   for (std::size_t i = 0; i < indexCount; ++i) {
-    idx[i] = indexed ? static_cast<std::uint32_t>(component(ind, i, 0)) : static_cast<std::uint32_t>(i);
+    idx[i] =
+        indexed ? static_cast<std::uint32_t>(component(ind, i, 0)) : static_cast<std::uint32_t>(i);
     if (idx[i] >= pos.count) {
-      throw InputError(name + ": index " + std::to_string(idx[i]) + " of accessor " + std::to_string(prim.indices) +
-                       " out of range (" + std::to_string(pos.count) + " vertices)");
+      throw InputError(name + ": index " + std::to_string(idx[i]) + " of accessor " +
+                       std::to_string(prim.indices) + " out of range (" +
+                       std::to_string(pos.count) + " vertices)");
     }
   }
 
@@ -363,14 +420,16 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
     const Vec3 p(component(pos, i, 0), component(pos, i, 1), component(pos, i, 2));
     merged.mesh.positions.push_back(linear * p + shift);
     if (merged.allNormals) {
-      const Vec3 n = normalMatrix * Vec3(component(nrm, i, 0), component(nrm, i, 1), component(nrm, i, 2));
+      const Vec3 n =
+          normalMatrix * Vec3(component(nrm, i, 0), component(nrm, i, 1), component(nrm, i, 2));
       merged.normals.push_back(n.cast<float>());
     }
     if (merged.anyColors) {
-      merged.colors.push_back(hasColors ? std::array<std::uint8_t, 3>{colorByte(component(col, i, 0)),
-                                                                       colorByte(component(col, i, 1)),
-                                                                       colorByte(component(col, i, 2))}
-                                        : std::array<std::uint8_t, 3>{255, 255, 255});
+      merged.colors.push_back(hasColors
+                                  ? std::array<std::uint8_t, 3>{colorByte(component(col, i, 0)),
+                                                                colorByte(component(col, i, 1)),
+                                                                colorByte(component(col, i, 2))}
+                                  : std::array<std::uint8_t, 3>{255, 255, 255});
     }
   }
   if (!merged.allNormals) merged.normals.clear();
@@ -384,10 +443,12 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim,
 
 IndexedMesh readGltf(std::string_view data, const std::string& name, MeshAttributes& attributes) {
   // 1. Parse. External files only from the folder of an existing file `name`.
-  if (data.size() > UINT_MAX) throw InputError(name + ": glTF files of 4 GiB or more are not supported");
+  if (data.size() > UINT_MAX)
+    throw InputError(name + ": glTF files of 4 GiB or more are not supported");
   Folder folder;
   std::error_code ec;
-  if (fs::is_regular_file(name, ec)) folder.root = fs::weakly_canonical(fs::absolute(name, ec).parent_path(), ec);
+  if (fs::is_regular_file(name, ec))
+    folder.root = fs::weakly_canonical(fs::absolute(name, ec).parent_path(), ec);
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&fileExists, &expandPath, &readWholeFile, &refuseWrite, &folder});
   loader.SetImageLoader(&skipImage, nullptr);
@@ -395,12 +456,15 @@ IndexedMesh readGltf(std::string_view data, const std::string& name, MeshAttribu
   std::string err, warn;
   const bool binary = data.size() >= 4 && data.substr(0, 4) == "glTF";
   const std::string baseDir = folder.root.string();
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
-                                                       reinterpret_cast<const unsigned char*>(data.data()),
-                                                       static_cast<unsigned int>(data.size()), baseDir)
-                         : loader.LoadASCIIFromString(&model, &err, &warn, data.data(),
-                                                      static_cast<unsigned int>(data.size()), baseDir);
-  if (!ok) throw InputError(name + ": " + (binary ? "broken GLB file: " : "broken glTF file: ") + firstLine(err));
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                           reinterpret_cast<const unsigned char*>(data.data()),
+                                           static_cast<unsigned int>(data.size()), baseDir)
+             : loader.LoadASCIIFromString(&model, &err, &warn, data.data(),
+                                          static_cast<unsigned int>(data.size()), baseDir);
+  if (!ok)
+    throw InputError(name + ": " + (binary ? "broken GLB file: " : "broken glTF file: ") +
+                     firstLine(err));
 
   // 2. The budget: 32 bytes per byte of the file and of the external buffers it names.
   std::uint64_t inputBytes = data.size();
@@ -419,23 +483,25 @@ IndexedMesh readGltf(std::string_view data, const std::string& name, MeshAttribu
         ++primitives;
       } catch (const Unsupported& u) {
         if (attributes.warnings.size() < 20) {
-          attributes.warnings.push_back("glTF mesh " + std::to_string(instance.mesh) + " primitive " +
-                                        std::to_string(p) + " skipped: " + u.reason);
+          attributes.warnings.push_back("glTF mesh " + std::to_string(instance.mesh) +
+                                        " primitive " + std::to_string(p) +
+                                        " skipped: " + u.reason);
         }
       }
     }
   }
   if (primitives == 0 && merged.mesh.triangles.empty()) {
-    throw InputError(name + ": no triangle primitive in the scene" +
-                     (attributes.warnings.empty() ? std::string() : " (" + attributes.warnings.front() + ")"));
+    throw InputError(
+        name + ": no triangle primitive in the scene" +
+        (attributes.warnings.empty() ? std::string() : " (" + attributes.warnings.front() + ")"));
   }
   if (merged.anyColors) attributes.vertexColors = std::move(merged.colors);
   if (merged.allNormals) attributes.vertexNormals = std::move(merged.normals);
   return std::move(merged.mesh);
 }
 
-void writeGltf(std::ostream& out, const IndexedMesh& mesh, const MeshAttributes& attributes, bool binary,
-               const std::string& name) {
+void writeGltf(std::ostream& out, const IndexedMesh& mesh, const MeshAttributes& attributes,
+               bool binary, const std::string& name) {
   const std::size_t n = mesh.numVertices();
   const bool normals = attributes.vertexNormals.size() == n && n > 0;
   const bool colors = attributes.vertexColors.size() == n && n > 0;
@@ -500,12 +566,14 @@ void writeGltf(std::ostream& out, const IndexedMesh& mesh, const MeshAttributes&
   }
   offset = buffer.data.size();
   for (const auto& t : mesh.triangles) {
-    const std::uint32_t tri[3] = {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+    const std::uint32_t tri[3] = {static_cast<std::uint32_t>(t[0]),
+                                  static_cast<std::uint32_t>(t[1]),
                                   static_cast<std::uint32_t>(t[2])};
     append(tri, 12);
   }
-  prim.indices = addAccessor(addView(offset, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                             TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 3 * mesh.numFaces());
+  prim.indices =
+      addAccessor(addView(offset, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                  TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 3 * mesh.numFaces());
   model.buffers.push_back(std::move(buffer));
   tinygltf::Mesh m;
   m.primitives.push_back(prim);

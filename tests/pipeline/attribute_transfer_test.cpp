@@ -25,7 +25,8 @@ struct KnownColour {
   BoundingBox box;
   Vec3 operator()(const Vec3& p) const {
     Vec3 c;
-    for (int k = 0; k < 3; ++k) c[k] = 255.0 * (0.1 + 0.8 * (p[k] - box.min[k]) / (box.max[k] - box.min[k]));
+    for (int k = 0; k < 3; ++k)
+      c[k] = 255.0 * (0.1 + 0.8 * (p[k] - box.min[k]) / (box.max[k] - box.min[k]));
     return c;
   }
 };
@@ -34,14 +35,16 @@ MeshAttributes coloured(const IndexedMesh& mesh, const KnownColour& f) {
   MeshAttributes a;
   for (const Vec3& p : mesh.positions) {
     const Vec3 c = f(p);
-    a.vertexColors.push_back({static_cast<std::uint8_t>(c[0] + 0.5), static_cast<std::uint8_t>(c[1] + 0.5),
+    a.vertexColors.push_back({static_cast<std::uint8_t>(c[0] + 0.5),
+                              static_cast<std::uint8_t>(c[1] + 0.5),
                               static_cast<std::uint8_t>(c[2] + 0.5)});
   }
   return a;
 }
 
 // The largest and the mean channel error at the vertices, as a fraction of 255.
-std::pair<double, double> colourError(const IndexedMesh& mesh, const MeshAttributes& a, const KnownColour& f) {
+std::pair<double, double> colourError(const IndexedMesh& mesh, const MeshAttributes& a,
+                                      const KnownColour& f) {
   double worst = 0.0, sum = 0.0;
   for (std::size_t v = 0; v < mesh.numVertices(); ++v) {
     const Vec3 want = f(mesh.positions[v]);
@@ -64,7 +67,8 @@ TEST(AttributeTransfer, KnownColourFunctionWithinOnePercent) {
   ASSERT_EQ(r.attributes.vertexColors.size(), coarse.numVertices());
   EXPECT_TRUE(r.attributes.vertexNormals.empty());
   const auto [worst, mean] = colourError(coarse, r.attributes, f);
-  std::cout << "transfer alone: colour error max " << 100 * worst << " %, mean " << 100 * mean << " %\n";
+  std::cout << "transfer alone: colour error max " << 100 * worst << " %, mean " << 100 * mean
+            << " %\n";
   EXPECT_LE(worst, 0.01);
 }
 
@@ -77,7 +81,8 @@ TEST(AttributeTransfer, NormalsAreInterpolatedUnitNormals) {
   ASSERT_EQ(r.attributes.vertexNormals.size(), coarse.numVertices());
   for (std::size_t v = 0; v < coarse.numVertices(); ++v) {
     EXPECT_NEAR(r.attributes.vertexNormals[v].norm(), 1.0f, 1e-5f);
-    EXPECT_GT(r.attributes.vertexNormals[v].cast<double>().dot(coarse.positions[v].normalized()), 0.999);
+    EXPECT_GT(r.attributes.vertexNormals[v].cast<double>().dot(coarse.positions[v].normalized()),
+              0.999);
   }
 }
 
@@ -86,7 +91,8 @@ TEST(AttributeTransfer, MirrorPartnersGetReflectedNormals) {
   const IndexedMesh input = test::icosphere(3);
   const IndexedMesh output = test::symmetricBlob(2);
   MeshAttributes a;
-  for (const Vec3& p : input.positions) a.vertexNormals.push_back((p.normalized() + Vec3(0.2, 0.1, 0.0)).normalized().cast<float>());
+  for (const Vec3& p : input.positions)
+    a.vertexNormals.push_back((p.normalized() + Vec3(0.2, 0.1, 0.0)).normalized().cast<float>());
   const Plane plane(Vec3(1, 0, 0), 0.0);
   const AttributeTransferResult r = transferAttributes(input, a, output, {plane});
   EXPECT_EQ(r.mirroredNormals, static_cast<long>(output.numVertices()));
@@ -96,7 +102,8 @@ TEST(AttributeTransfer, MirrorPartnersGetReflectedNormals) {
     for (std::size_t u = 0; u < output.numVertices(); ++u) {
       if ((output.positions[u] - image).norm() > 1e-12) continue;
       const Vec3 reflected = plane.reflectVector(r.attributes.vertexNormals[v].cast<double>());
-      EXPECT_LE((reflected - r.attributes.vertexNormals[u].cast<double>()).norm(), 1e-6) << v << " " << u;
+      EXPECT_LE((reflected - r.attributes.vertexNormals[u].cast<double>()).norm(), 1e-6)
+          << v << " " << u;
       ++pairs;
     }
   }
@@ -167,8 +174,9 @@ TEST(AttributeTransfer, ThroughThePipelineAColourFunctionComesOutWithinOnePercen
     ASSERT_EQ(b.vertexColors.size(), output.numVertices()) << ext;
     ASSERT_EQ(b.vertexNormals.size(), output.numVertices()) << ext;
     const auto [worst, mean] = colourError(output, b, f);
-    std::cout << ext << ": " << output.numFaces() << " faces, colour error max " << 100 * worst << " %, mean "
-              << 100 * mean << " %, mirrored normals " << run.report["attributes"]["mirrored_normals"] << "\n";
+    std::cout << ext << ": " << output.numFaces() << " faces, colour error max " << 100 * worst
+              << " %, mean " << 100 * mean << " %, mirrored normals "
+              << run.report["attributes"]["mirrored_normals"] << "\n";
     EXPECT_LE(worst, 0.01) << ext;
     EXPECT_TRUE(run.report["attributes"]["colors"].get<bool>());
 

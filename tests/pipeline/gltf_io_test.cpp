@@ -41,7 +41,9 @@ std::string base64(const std::string& bytes) {
 
 // A hand-built glTF document: one buffer, a view and an accessor per array.
 struct Doc {
-  json j = {{"asset", {{"version", "2.0"}}}, {"accessors", json::array()}, {"bufferViews", json::array()}};
+  json j = {{"asset", {{"version", "2.0"}}},
+            {"accessors", json::array()},
+            {"bufferViews", json::array()}};
   std::string bin;
 
   int floats(const std::vector<float>& values, const char* type) {
@@ -56,15 +58,19 @@ struct Doc {
     return accessor(offset, 5123, "SCALAR", values.size());
   }
   int accessor(std::size_t offset, int componentType, const char* type, std::size_t count) {
-    j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bin.size() - offset}});
-    j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1}, {"componentType", componentType},
-                              {"count", count}, {"type", type}});
+    j["bufferViews"].push_back(
+        {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bin.size() - offset}});
+    j["accessors"].push_back({{"bufferView", j["bufferViews"].size() - 1},
+                              {"componentType", componentType},
+                              {"count", count},
+                              {"type", type}});
     return static_cast<int>(j["accessors"].size() - 1);
   }
   // The document with its buffer as a data: URI.
   std::string text() const {
     json d = j;
-    d["buffers"] = {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
+    d["buffers"] = {{{"byteLength", bin.size()},
+                     {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
     return d.dump();
   }
 };
@@ -99,7 +105,9 @@ std::pair<bool, std::string> run(const std::string& command) {
   return {pclose(pipe) == 0, out};
 }
 
-bool haveAssimp() { return run("command -v assimp").first; }
+bool haveAssimp() {
+  return run("command -v assimp").first;
+}
 
 class GltfIo : public ::testing::Test {
  protected:
@@ -136,7 +144,8 @@ TEST_F(GltfIo, RoundTripKeepsPositionsIndicesColoursAndNormals) {
     EXPECT_EQ(back.triangles, mesh.triangles) << name;
     for (std::size_t v = 0; v < mesh.numVertices(); ++v) {
       // Positions are written as 32-bit floats.
-      EXPECT_LE((back.positions[v] - mesh.positions[v]).norm(), 1e-6 * mesh.positions[v].norm() + 1e-12);
+      EXPECT_LE((back.positions[v] - mesh.positions[v]).norm(),
+                1e-6 * mesh.positions[v].norm() + 1e-12);
       EXPECT_LE((b.vertexNormals[v] - a.vertexNormals[v]).norm(), 1e-6f);
     }
     EXPECT_EQ(b.vertexColors, a.vertexColors) << name;
@@ -171,9 +180,10 @@ TEST_F(GltfIo, NodeTransformsAreAppliedAndMirroringKeepsTheWinding) {
   doc.j["meshes"] = {{{"primitives", {prim}}}};
   // Node 0: a translation matrix (column-major) with node 1 below it: rotation of 90 degrees
   // about z, scale (2, 1, 1) — T0 * R * S. Node 2, a root: the mesh mirrored in x.
-  doc.j["nodes"] = {{{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 10, 20, 30, 1}}, {"children", {1}}},
-                    {{"mesh", 0}, {"rotation", {0, 0, std::sqrt(0.5), std::sqrt(0.5)}}, {"scale", {2, 1, 1}}},
-                    {{"mesh", 0}, {"scale", {-1, 1, 1}}}};
+  doc.j["nodes"] = {
+      {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 10, 20, 30, 1}}, {"children", {1}}},
+      {{"mesh", 0}, {"rotation", {0, 0, std::sqrt(0.5), std::sqrt(0.5)}}, {"scale", {2, 1, 1}}},
+      {{"mesh", 0}, {"scale", {-1, 1, 1}}}};
   doc.j["scenes"] = {{{"nodes", {0, 2}}}};
   doc.j["scene"] = 0;
   const IndexedMesh m = readMesh(doc.text(), MeshFormat::kGltf, "t.gltf");
@@ -187,7 +197,9 @@ TEST_F(GltfIo, NodeTransformsAreAppliedAndMirroringKeepsTheWinding) {
   // The mirrored copy is flipped so that its normal is the mirror image of the original's (+z).
   auto normal = [&](int f) {
     const auto& t = m.triangles[f];
-    return (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).normalized();
+    return (m.positions[t[1]] - m.positions[t[0]])
+        .cross(m.positions[t[2]] - m.positions[t[0]])
+        .normalized();
   };
   EXPECT_GT(normal(0).z(), 0.99);
   EXPECT_GT(normal(1).z(), 0.99);
@@ -202,7 +214,8 @@ TEST_F(GltfIo, ReadsEveryTrianglePrimitiveOfTheDefaultSceneAndWarnsAboutTheRest)
   points["mode"] = 0;
   lines["mode"] = 1;
   json noPosition = {{"attributes", json::object()}, {"mode", 4}};
-  doc.j["meshes"] = {{{"primitives", {tri, strip, fan, points, lines, noPosition}}}, {{"primitives", {tri}}}};
+  doc.j["meshes"] = {{{"primitives", {tri, strip, fan, points, lines, noPosition}}},
+                     {{"primitives", {tri}}}};
   doc.j["nodes"] = {{{"mesh", 0}}, {{"mesh", 1}, {"translation", {5, 0, 0}}}};
   // Scene 0 has the second mesh only; the default scene 1 the first.
   doc.j["scenes"] = {{{"nodes", {1}}}, {{"nodes", {0}}}};
@@ -247,7 +260,8 @@ TEST_F(GltfIo, BrokenFilesAreOneLineInputErrors) {
   std::ifstream in(path("ok.glb"), std::ios::binary);
   const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(inputErrorOf(glb.substr(0, glb.size() / 2), "cut.glb").find("GLB"), std::string::npos);
-  EXPECT_NE(inputErrorOf("{\"asset\": {\"version\": \"2.0\"", "cut.gltf").find("glTF"), std::string::npos);
+  EXPECT_NE(inputErrorOf("{\"asset\": {\"version\": \"2.0\"", "cut.gltf").find("glTF"),
+            std::string::npos);
   inputErrorOf("not json at all\n\x01\x02");
   inputErrorOf("{}");  // no asset version
 
@@ -263,10 +277,19 @@ TEST_F(GltfIo, BrokenFilesAreOneLineInputErrors) {
     return inputErrorOf(d.text());
   };
   // count x stride beyond the view; the view beyond the buffer; a stride below the element.
-  EXPECT_NE(broken([](json& j) { j["accessors"][0]["count"] = 4000000000u; }).find("holds at most 3"), std::string::npos);
-  EXPECT_NE(broken([](json& j) { j["accessors"][0]["byteOffset"] = 4; }).find("holds at most 2"), std::string::npos);
-  EXPECT_NE(broken([](json& j) { j["bufferViews"][0]["byteLength"] = 1000; }).find("runs past its buffer"), std::string::npos);
-  EXPECT_NE(broken([](json& j) { j["bufferViews"][0]["byteOffset"] = 1u << 31; }).find("runs past its buffer"), std::string::npos);
+  EXPECT_NE(
+      broken([](json& j) { j["accessors"][0]["count"] = 4000000000u; }).find("holds at most 3"),
+      std::string::npos);
+  EXPECT_NE(broken([](json& j) { j["accessors"][0]["byteOffset"] = 4; }).find("holds at most 2"),
+            std::string::npos);
+  EXPECT_NE(broken([](json& j) {
+              j["bufferViews"][0]["byteLength"] = 1000;
+            }).find("runs past its buffer"),
+            std::string::npos);
+  EXPECT_NE(broken([](json& j) {
+              j["bufferViews"][0]["byteOffset"] = 1u << 31;
+            }).find("runs past its buffer"),
+            std::string::npos);
   broken([](json& j) { j["bufferViews"][0]["byteStride"] = 8; });
   // Indices out of range, of a signed or float type; references to nothing; a node cycle.
   {
@@ -279,7 +302,8 @@ TEST_F(GltfIo, BrokenFilesAreOneLineInputErrors) {
   broken([](json& j) { j["accessors"][0]["bufferView"] = 9; });
   broken([](json& j) { j["nodes"][0]["mesh"] = 3; });
   broken([](json& j) { j["scene"] = 2; });
-  EXPECT_NE(broken([](json& j) { j["nodes"][0]["children"] = {0}; }).find("reached twice"), std::string::npos);
+  EXPECT_NE(broken([](json& j) { j["nodes"][0]["children"] = {0}; }).find("reached twice"),
+            std::string::npos);
   broken([](json& j) { j["scenes"][0]["nodes"] = {5}; });
   // An external buffer without a folder to resolve it in (a buffer in memory).
   {
@@ -310,7 +334,8 @@ TEST_F(GltfIo, ExternalBuffersComeFromTheFilesFolderOnly) {
   write("sub/d.gltf", withUri(path("outside.bin")));
   write("sub/e.gltf", withUri("http://example.invalid/mesh.bin"));
   write("sub/f.gltf", withUri("missing.bin"));
-  for (const char* name : {"sub/inner/b.gltf", "sub/c.gltf", "sub/d.gltf", "sub/e.gltf", "sub/f.gltf"}) {
+  for (const char* name :
+       {"sub/inner/b.gltf", "sub/c.gltf", "sub/d.gltf", "sub/e.gltf", "sub/f.gltf"}) {
     try {
       readMeshFile(path(name));
       ADD_FAILURE() << name << " was read";
@@ -327,7 +352,8 @@ TEST_F(GltfIo, InstancesAreBoundedByTheFileSize) {
   std::vector<float> pos;
   std::vector<std::uint16_t> idx;
   for (int i = 0; i < 1000; ++i) {
-    for (float v : {float(i), 0.0f, 0.0f, float(i), 1.0f, 0.0f, float(i), 0.0f, 1.0f}) pos.push_back(v);
+    for (float v : {float(i), 0.0f, 0.0f, float(i), 1.0f, 0.0f, float(i), 0.0f, 1.0f})
+      pos.push_back(v);
     for (int k = 0; k < 3; ++k) idx.push_back(static_cast<std::uint16_t>(3 * i + k));
   }
   const int p = doc.floats(pos, "VEC3");
@@ -349,7 +375,8 @@ TEST_F(GltfIo, ReadsAssimpsGlbAndAssimpReadsOurs) {
   if (!haveAssimp()) GTEST_SKIP() << "assimp (Debian assimp-utils) not installed";
   const IndexedMesh mesh = test::icosphere(2);
   writeMeshFile(path("sphere.obj"), mesh);
-  const auto [exported, log] = run("assimp export " + path("sphere.obj") + " " + path("assimp.glb"));
+  const auto [exported, log] =
+      run("assimp export " + path("sphere.obj") + " " + path("assimp.glb"));
   ASSERT_TRUE(exported) << log;
   const IndexedMesh back = readMeshFile(path("assimp.glb"));
   EXPECT_EQ(back.numFaces(), mesh.numFaces());

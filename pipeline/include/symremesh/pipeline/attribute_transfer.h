@@ -29,13 +29,16 @@ struct AttributeTransferResult {
 // The input's vertex colours and normals (attributes.vertexColors / vertexNormals, one per input
 // vertex, either may be empty) at the output's vertices. `planes` are the symmetry planes the
 // output was made with (may be empty).
-AttributeTransferResult transferAttributes(const IndexedMesh& input, const MeshAttributes& inputAttributes,
-                                           const IndexedMesh& output, const std::vector<Plane>& planes,
+AttributeTransferResult transferAttributes(const IndexedMesh& input,
+                                           const MeshAttributes& inputAttributes,
+                                           const IndexedMesh& output,
+                                           const std::vector<Plane>& planes,
                                            const AttributeTransferOptions& options = {});
 
 // The soup's vertex colours and normals on the repaired mesh (toIndexedMesh(repaired.mesh)'s
 // vertices): each repaired vertex takes the mean over the soup vertices welded into it (normals
 // renormalized), so that attributes follow the weld.
-MeshAttributes repairedAttributes(const MeshAttributes& soupAttributes, const RepairResult& repaired);
+MeshAttributes repairedAttributes(const MeshAttributes& soupAttributes,
+                                  const RepairResult& repaired);
 
 }  // namespace symremesh
