@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -476,6 +477,7 @@ TEST_F(Cli, MirrorToleranceReachesThePartitionAndTheReport) {
 TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.obj")).code, 0);
   symremesh::IndexedMesh mesh;
+  std::map<std::array<double, 3>, std::string> colour;  // the mask's paint, `r g b` by position
   std::istringstream in(slurp(path("m.obj")));
   for (std::string line; std::getline(in, line);) {
     std::istringstream fields(line.substr(std::min<std::size_t>(2, line.size())));
@@ -483,6 +485,7 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
       double x = 0, y = 0, z = 0;
       fields >> x >> y >> z;
       mesh.positions.emplace_back(x, y, z);
+      std::getline(fields, colour[{x, y, z}]);
     } else if (line.rfind("f ", 0) == 0) {
       std::array<int, 3> t{};
       fields >> t[0] >> t[1] >> t[2];
@@ -494,7 +497,7 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   std::ostringstream out;
   out.precision(17);  // the same doubles back
   for (const auto& p : shuffled.positions)
-    out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    out << "v " << p.x() << " " << p.y() << " " << p.z() << colour.at({p.x(), p.y(), p.z()}) << "\n";
   for (const auto& t : shuffled.triangles)
     out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   write("s.obj", out.str());
@@ -506,6 +509,9 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   const std::string a = slurp(path("m_out.obj")), b = slurp(path("s_out.obj"));
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b);
+  // The paint came through too: `v x y z r g b`.
+  const std::string first = a.substr(a.find("\nv ") + 1, a.find('\n', a.find("\nv ") + 1) - a.find("\nv ") - 1);
+  EXPECT_EQ(std::count(first.begin(), first.end(), ' '), 6) << first;
 }
 
 // Issue #33: headers that declare billions of elements. Both ran out of memory (exit 1).
