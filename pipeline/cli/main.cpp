@@ -111,8 +111,8 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
                   "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
       ->check(CLI::Range(0, 100))->capture_default_str();
   cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)");
-  cmd->add_flag("--no-attributes{false}", o.attributes,
-                "drop the input's vertex colours and normals (by default carried to the output)");
+  cmd->add_flag_callback("--no-attributes", [&o] { o.attributes = false; },
+                         "drop the input's vertex colours and normals (by default carried to the output)");
 }
 
 void addDetectOptions(CLI::App* cmd, DetectOptions& d) {
