@@ -161,7 +161,8 @@ AccessorView viewAccessor(const tinygltf::Model& model, int index, const std::st
   if (a.count > INT_MAX)
     throw InputError(name + ": accessor " + std::to_string(index) +
                      " has more than 2^31 - 1 elements");
-  return {buffer.data() + v.byteOffset + a.byteOffset,
+  // No element, no address (the offset may lie past the view then).
+  return {a.count == 0 ? nullptr : buffer.data() + v.byteOffset + a.byteOffset,
           a.count,
           stride,
           a.componentType,
