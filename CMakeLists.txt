@@ -31,6 +31,7 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
 find_library(LZ4_LIBRARY lz4 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)  # header-only; glTF in pipeline/src/gltf_io.cpp
 
 # The Python module: only where pybind11 is found, and not in the sanitizer or fuzz builds (an
 # instrumented extension loads into python only with the sanitizer runtime preloaded).

@@ -6,7 +6,7 @@ SYMREMESH = $(BUILD)/pipeline/symremesh
 # make fuzz: the libFuzzer targets of the readers, FUZZ_SECONDS each (docs/fuzzing.md).
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_SECONDS ?= 300
-FUZZ_TARGETS ?= obj ply off stl planes
+FUZZ_TARGETS ?= obj ply off stl gltf planes
 FUZZ_FLAGS   ?= --coverage
 
 .PHONY: all bootstrap configure build demo test sanitize fuzz docs format clean blender-addon
@@ -29,7 +29,8 @@ demo: build
 	$(SYMREMESH) run out/demo/mask.ply -o out/demo/result.ply --faces 1000 \
 	    --planes-out out/demo/planes.json --report out/demo/report.json \
 	    --proxy-map out/demo/proxies.ply --force
-	@echo "demo: wrote out/demo/result.ply, out/demo/planes.json, out/demo/report.json"
+	$(SYMREMESH) render out/demo/mask.ply out/demo/result.ply -o out/demo/result.png --force
+	@echo "demo: wrote out/demo/result.ply, out/demo/planes.json, out/demo/report.json, out/demo/result.png"
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

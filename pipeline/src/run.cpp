@@ -1,10 +1,11 @@
-// The pipeline. Phases: check outputs → read → repair → planes → remesh → write → evaluate →
-// report. Outputs are written only after every computation succeeded, each atomically.
+// The pipeline. Phases: check outputs → read → repair → planes → remesh → attributes → write →
+// evaluate → report. Outputs are written only after every computation succeeded, each atomically.
 #include "symremesh/pipeline/run.h"
 
 #include "symremesh/core/errors.h"
 #include "symremesh/core/surface_mesh.h"
 #include "symremesh/pipeline/atomic_file.h"
+#include "symremesh/pipeline/attribute_transfer.h"
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/pictures.h"
 #include "symremesh/pipeline/planes_file.h"
@@ -33,7 +34,7 @@ void checkOutputs(const RunOptions& o, bool outputRequired) {
   if (o.remesh && (outputRequired || !o.output.empty())) {
     if (o.output.empty()) throw UsageError("an output mesh is required (-o FILE)");
     if (meshFormatFromPath(o.output) == MeshFormat::kStl) {
-      throw UsageError(o.output + ": STL output is not supported; use .ply, .obj or .off");
+      throw UsageError(o.output + ": STL output is not supported; use .ply, .obj, .off, .gltf or .glb");
     }
     outputs.push_back(o.output);
   }
@@ -176,7 +177,8 @@ void validateRunOptions(const RunOptions& o) {
 
 // Everything after the read: repair → planes → remesh → evaluate → pictures → write → report.
 // `timings` holds the stages before (the read, for a file).
-RunResult runOnSoup(const IndexedMesh& soup, const RunOptions& o, Clock::time_point start,
+RunResult runOnSoup(const IndexedMesh& soup, const MeshAttributes& soupAttributes, const RunOptions& o,
+                    Clock::time_point start,
                     std::vector<StageTiming> timings, const ProgressCallback& progress,
                     const LogCallback& log) {
   auto say = [&log](const std::string& line) {
@@ -188,6 +190,7 @@ RunResult runOnSoup(const IndexedMesh& soup, const RunOptions& o, Clock::time_po
   Clock::time_point t0;
 
   // Repair.
+  for (const std::string& w : soupAttributes.warnings) say("warning: " + o.input + ": " + w);
   t0 = Clock::now();
   reportProgress(progress, "repair", 0.0);
   RepairResult repaired = [&] {
@@ -204,6 +207,7 @@ RunResult runOnSoup(const IndexedMesh& soup, const RunOptions& o, Clock::time_po
   say(repaired.report.summary());
   report["repair"] = toJson(repaired.report);
   const IndexedMesh input = toIndexedMesh(repaired.mesh);
+  const MeshAttributes inputAttributes = o.attributes ? repairedAttributes(soupAttributes, repaired) : MeshAttributes{};
 
   // Planes.
   std::vector<SymmetryPlane> planes;
@@ -342,9 +346,23 @@ RunResult runOnSoup(const IndexedMesh& soup, const RunOptions& o, Clock::time_po
     timings.push_back({"pictures", secondsSince(t0)});
   }
 
+  // Vertex colours and normals, from the input at the output's vertices.
+  AttributeTransferResult carried;
+  if (o.remesh && (!inputAttributes.vertexColors.empty() || !inputAttributes.vertexNormals.empty())) {
+    t0 = Clock::now();
+    reportProgress(progress, "attributes", 0.0);
+    carried = transferAttributes(input, inputAttributes, output, plainPlanes(planes));
+    timings.push_back({"attributes", secondsSince(t0)});
+  }
+  report["attributes"] = {{"colors", !carried.attributes.vertexColors.empty()},
+                          {"normals", !carried.attributes.vertexNormals.empty()},
+                          {"mirrored_normals", carried.mirroredNormals},
+                          {"dropped", !o.attributes && (!soupAttributes.vertexColors.empty() ||
+                                                        !soupAttributes.vertexNormals.empty())}};
+
   // Write (each atomically; only now that everything has succeeded).
   t0 = Clock::now();
-  if (o.remesh && !o.output.empty()) writeMeshFile(o.output, output);
+  if (o.remesh && !o.output.empty()) writeMeshFile(o.output, output, carried.attributes);
   if (!o.proxyMap.empty() && o.remesh) {
     const Partition& part = remeshed.partition.partition;
     MeshAttributes a;
@@ -380,8 +398,9 @@ RunResult runPipeline(const RunOptions& o, const ProgressCallback& progress, con
   checkOutputs(o, true);
   const Clock::time_point t0 = Clock::now();
   reportProgress(progress, "read", 0.0);
-  const IndexedMesh soup = readMeshFile(o.input);
-  return runOnSoup(soup, o, start, {{"read", secondsSince(t0)}}, progress, log);
+  MeshAttributes soupAttributes;
+  const IndexedMesh soup = readMeshFile(o.input, soupAttributes);
+  return runOnSoup(soup, soupAttributes, o, start, {{"read", secondsSince(t0)}}, progress, log);
 }
 
 RunResult runPipelineOnMesh(const IndexedMesh& soup, const RunOptions& o, const ProgressCallback& progress,
@@ -389,7 +408,7 @@ RunResult runPipelineOnMesh(const IndexedMesh& soup, const RunOptions& o, const 
   const Clock::time_point start = Clock::now();
   validateRunOptions(o);
   checkOutputs(o, false);
-  return runOnSoup(soup, o, start, {}, progress, log);
+  return runOnSoup(soup, MeshAttributes{}, o, start, {}, progress, log);
 }
 
 void resolveDependentOptions(RunOptions& o) {

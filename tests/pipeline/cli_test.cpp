@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -506,6 +507,7 @@ TEST_F(Cli, MirrorToleranceReachesThePartitionAndTheReport) {
 TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   ASSERT_EQ(run("generate mask --faces 4000 -o " + path("m.obj")).code, 0);
   symremesh::IndexedMesh mesh;
+  std::map<std::array<double, 3>, std::string> colour;  // the mask's paint, `r g b` by position
   std::istringstream in(slurp(path("m.obj")));
   for (std::string line; std::getline(in, line);) {
     std::istringstream fields(line.substr(std::min<std::size_t>(2, line.size())));
@@ -513,6 +515,7 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
       double x = 0, y = 0, z = 0;
       fields >> x >> y >> z;
       mesh.positions.emplace_back(x, y, z);
+      std::getline(fields, colour[{x, y, z}]);
     } else if (line.rfind("f ", 0) == 0) {
       std::array<int, 3> t{};
       fields >> t[0] >> t[1] >> t[2];
@@ -524,7 +527,7 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   std::ostringstream out;
   out.precision(17);  // the same doubles back
   for (const auto& p : shuffled.positions)
-    out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    out << "v " << p.x() << " " << p.y() << " " << p.z() << colour.at({p.x(), p.y(), p.z()}) << "\n";
   for (const auto& t : shuffled.triangles)
     out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   write("s.obj", out.str());
@@ -536,6 +539,9 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   const std::string a = slurp(path("m_out.obj")), b = slurp(path("s_out.obj"));
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b);
+  // The paint came through too: `v x y z r g b`.
+  const std::string first = a.substr(a.find("\nv ") + 1, a.find('\n', a.find("\nv ") + 1) - a.find("\nv ") - 1);
+  EXPECT_EQ(std::count(first.begin(), first.end(), ' '), 6) << first;
 }
 
 // Issue #33: headers that declare billions of elements. Both ran out of memory (exit 1).
@@ -727,4 +733,41 @@ TEST_F(Cli, HelpInTwoLevelsAndARunEndsWithItsSummary) {
   EXPECT_NE(last.find("r.ply: "), std::string::npos) << last;
   EXPECT_NE(last.find(" faces, RMSD "), std::string::npos) << last;
   EXPECT_NE(last.find("vertices paired"), std::string::npos) << last;
+}
+
+// glTF in and out: the painted demo mask as .gltf, a skipped points primitive shown as a warning,
+// colours carried to the output (or dropped with --no-attributes), broken files exit 3.
+TEST_F(Cli, GltfInAndOutKeepsColoursAndWarnsAboutSkippedPrimitives) {
+  ASSERT_EQ(run("generate mask --faces 3000 -o " + path("mask.gltf")).code, 0);
+  nlohmann::json doc = nlohmann::json::parse(slurp(path("mask.gltf")));
+  nlohmann::json& prims = doc["meshes"][0]["primitives"];
+  ASSERT_TRUE(prims[0]["attributes"].contains("COLOR_0"));
+  prims.push_back({{"attributes", {{"POSITION", prims[0]["attributes"]["POSITION"]}}}, {"mode", 0}});
+  write("points.gltf", doc.dump());
+  const std::string fast = " --faces 300 --grid 64";
+  const Outcome o = run("run " + path("points.gltf") + " -o " + path("out.glb") + fast);
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("warning: " + path("points.gltf") + ": glTF mesh 0 primitive 1 skipped: points"),
+            std::string::npos) << o.err;
+  EXPECT_EQ(slurp(path("out.glb")).substr(0, 4), "glTF");
+
+  EXPECT_EQ(run("run " + path("mask.gltf") + " -o " + path("colour.ply") + fast).code, 0);
+  const std::string ply = slurp(path("colour.ply"));
+  EXPECT_NE(ply.substr(0, ply.find("end_header")).find("property uchar red"), std::string::npos);
+  EXPECT_EQ(run("run " + path("mask.gltf") + " -o " + path("grey.ply") + fast + " --no-attributes").code, 0);
+  const std::string grey = slurp(path("grey.ply"));
+  EXPECT_EQ(grey.substr(0, grey.find("end_header")).find("red"), std::string::npos);
+
+  // Broken: a truncated GLB, an accessor beyond its view, an external buffer outside the folder.
+  const std::string glb = slurp(path("out.glb"));
+  write("cut.glb", glb.substr(0, glb.size() - 40));
+  expectFailure("run " + path("cut.glb") + " -o " + path("never.ply"), 3, path("cut.glb"), path("never.ply"));
+  nlohmann::json bad = nlohmann::json::parse(slurp(path("mask.gltf")));
+  bad["accessors"][0]["count"] = bad["accessors"][0]["count"].get<long>() + 1;
+  write("bad.gltf", bad.dump());
+  expectFailure("run " + path("bad.gltf") + " -o " + path("never.glb"), 3, "holds at most", path("never.glb"));
+  bad = nlohmann::json::parse(slurp(path("mask.gltf")));
+  bad["buffers"][0]["uri"] = "../../etc/passwd";
+  write("escape.gltf", bad.dump());
+  expectFailure("run " + path("escape.gltf") + " -o " + path("never.glb"), 3, path("escape.gltf"), path("never.glb"));
 }
