@@ -420,8 +420,12 @@ Plan Collapser::plan(int a, int b) const {
   } else {
     const LindstromTurkPlacement lt = lindstromTurkPlacement(star_);
     p.x = lt.ok ? project(lt.position) : mid;
-    // Far from the edge means the star is nearly flat: stay near it.
-    if ((p.x - mid).norm() > 2.0 * std::sqrt(star_.squaredLength)) p.x = mid;
+    // Far from the edge means the star is nearly flat: stay near it. Outside the box of the
+    // edge's neighbourhood, repeated placements on a thin flap (an ear) walk outwards into a spike.
+    Eigen::AlignedBox3d box(pos_[a]);
+    box.extend(pos_[b]);
+    for (const Vec3& x : star_.link) box.extend(x);
+    if ((p.x - mid).norm() > 2.0 * std::sqrt(star_.squaredLength) || !box.contains(p.x)) p.x = mid;
   }
   p.cost = lindstromTurkCost(star_, p.x);
   p.ok = true;

@@ -165,6 +165,8 @@ constexpr int kGapRings = 2;    // rings between the replaced side's kept faces 
 // A reflected centroid beyond the other side's border by more than this x the tolerance has no
 // image there (it lies over a hole).
 constexpr double kBeyondBorder = 0.2;
+// Rounds of taking the faces where a mirrored mesh intersects itself out of the mirroring.
+constexpr int kIntersectionRounds = 3;
 
 // Chains directed half-edges (u -> v, at most one out of and one into each vertex) into closed
 // loops and open paths (from a vertex nothing enters to one nothing leaves, as where a blob meets
@@ -193,8 +195,11 @@ bool chainHalfedges(const std::vector<std::pair<int, int>>& halfedges, std::vect
   return true;
 }
 
+// `extra`: faces of the input (either side) that must have no image either (where a mirrored
+// mesh intersected itself), or null.
 PartialPlan planUnpaired(const IndexedMesh& in, const std::vector<int>& faces, const std::vector<int>& side,
-                         int keptSide, const Plane& plane, double tolerance) {
+                         int keptSide, const Plane& plane, double tolerance,
+                         const std::vector<char>* extra = nullptr) {
   PartialPlan plan;
   plan.role.assign(in.triangles.size(), kDefault);
   auto faceSide = [&](int f) {
@@ -250,8 +255,11 @@ PartialPlan planUnpaired(const IndexedMesh& in, const std::vector<int>& faces, c
   for (int g : replaced) {
     const TriangleTree::Closest c = keptTree.closest(plane.reflectPoint(centroid(g)));
     nearestKept[g] = c.triangle >= 0 ? kept[c.triangle] : -1;
-    if (nearestKept[g] >= 0 && imageless(c, kept)) seed[nearestKept[g]] = 1;
+    if (nearestKept[g] >= 0 && (imageless(c, kept) || (extra && (*extra)[g]))) seed[nearestKept[g]] = 1;
   }
+  if (extra)
+    for (int f : kept)
+      if ((*extra)[f]) seed[f] = 1;
   if (std::find(seed.begin(), seed.end(), 1) == seed.end()) return plan;
 
   // Phase 3: the blobs: the seeds grown by kInnerRings, then by kGapRings (rings of faces sharing
@@ -387,6 +395,7 @@ void zipChains(const std::vector<Vec3>& x, const Chain& outerChain, const Chain&
 struct Rebuilt {
   IndexedMesh mesh;
   std::vector<int> vertexOnPlane, originalFace, stands;
+  std::vector<int> sourceFace;  // per face: the input face it is, reflects or stands for (a strip)
   std::vector<char> mirroredFace;
 };
 
@@ -431,6 +440,7 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
     out.mesh.triangles.push_back(
         {keepVertex(t[0], moved), keepVertex(t[1], moved), keepVertex(t[2], moved)});
     out.originalFace.push_back(split.originalFace[f]);
+    out.sourceFace.push_back(static_cast<int>(f));
     out.stands.push_back(c);
     out.mirroredFace.push_back(mirrored);
     if (mirrored) source.push_back(f);
@@ -455,6 +465,7 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
     out.mesh.triangles.push_back(
         {reflectVertex(t[0], self), reflectVertex(t[2], self), reflectVertex(t[1], self)});
     out.originalFace.push_back(split.originalFace[f]);
+    out.sourceFace.push_back(static_cast<int>(f));
     out.stands.push_back(self ? c : image[c]);
     out.mirroredFace.push_back(1);
   }
@@ -471,6 +482,7 @@ Rebuilt rebuild(const IndexedMesh& in, const SplitMesh& split, const std::vector
       for (const auto& t : strip) {
         out.mesh.triangles.push_back(t);
         out.originalFace.push_back(split.originalFace[plan.strip[b]]);
+        out.sourceFace.push_back(plan.strip[b]);
         out.stands.push_back(static_cast<int>(c));
         out.mirroredFace.push_back(0);
       }
@@ -715,8 +727,47 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
     result.rejected = rejectedForArea(result.area[best]);
     return result;
   }
-  Rebuilt r = rebuild(in, split, component, keepOf[best], image[best],
-                      sidesOf(in, split, planes, best, diagonal), planes, best, partialOf[best]);
+  // Where the mirrored mesh intersects itself (the reflection of one side crossing what stays of
+  // the other), the faces involved have no usable image: they join the unpaired parts of their
+  // self-image component (a pair of components is left alone), a few rounds at most.
+  const std::vector<int> bestSide = sidesOf(in, split, planes, best, diagonal);
+  std::vector<int>& keep = keepOf[best];
+  std::vector<PartialPlan>& partial = partialOf[best];
+  const bool inputIntersects = !intersectingTriangles(in.positions, in.triangles).empty();
+  std::vector<std::vector<char>> unpairable(count);
+  Rebuilt r;
+  for (int round = 0;; ++round) {
+    r = rebuild(in, split, component, keep, image[best], bestSide, planes, best, partial);
+    if (inputIntersects) break;
+    const auto crossing = intersectingTriangles(r.mesh.positions, r.mesh.triangles);
+    if (crossing.empty()) break;
+    if (round == kIntersectionRounds) {
+      result.rejected = "the mirrored mesh intersects itself";
+      return result;
+    }
+    std::vector<char> touched(count, 0);
+    for (const auto& [a, b] : crossing)
+      for (int f : {a, b}) {
+        const int source = r.sourceFace[f], c = component[source];
+        if (keep[c] == 2 || keep[c] == -2) {
+          keep[image[best][c]] = 0;
+          keep[c] = 0;
+        } else if (keep[c] != 0) {
+          if (unpairable[c].empty()) unpairable[c].assign(nf, 0);
+          unpairable[c][source] = 1;
+          touched[c] = 1;
+        }
+      }
+    for (int c = 0; c < count; ++c)
+      if (touched[c]) partial[c] = planUnpaired(in, facesOf[c], bestSide, keep[c], planes[best], limit, &unpairable[c]);
+  }
+  result.area[best] = 0.0;
+  for (int c = 0; c < count; ++c)
+    if (keep[c] != 0) result.area[best] += area[c] / totalArea;
+  if (result.area[best] < options.minArea) {
+    result.rejected = rejectedForArea(result.area[best]);
+    return result;
+  }
   SurfaceMesh mesh;
   try {
     mesh = toSurfaceMesh(r.mesh);
@@ -726,11 +777,6 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
   }
   if (!(topologyOf(mesh) == topologyOf(split.mesh))) {
     result.rejected = "the mirrored mesh changes the topology";
-    return result;
-  }
-  if (!intersectingTriangles(r.mesh.positions, r.mesh.triangles).empty() &&
-      intersectingTriangles(in.positions, in.triangles).empty()) {
-    result.rejected = "the mirrored mesh intersects itself";
     return result;
   }
   result.plane = best;
