@@ -2,6 +2,8 @@
 // partition, then the meshing (paper §3).
 #include "symremesh/remesh/remesh.h"
 
+#include "symremesh/remesh/mirror_halves.h"
+
 #include "symremesh/core/errors.h"
 #include "symremesh/core/surface_mesh.h"
 
@@ -80,7 +82,19 @@ RemeshResult remeshSurface(const SurfaceMesh& mesh, const std::vector<SymmetryPl
   checkFacesAtOnePoint(mesh);
   RemeshResult result;
   result.symmetry = decideSymmetry(givenPlanes, options.symmetry);
-  const std::vector<SymmetryPlane> planes = result.symmetry.planesUsed ? givenPlanes : std::vector<SymmetryPlane>{};
+  std::vector<SymmetryPlane> planes = result.symmetry.planesUsed ? givenPlanes : std::vector<SymmetryPlane>{};
+  // A face budget drops the patch structure, so a plane that pairs no vertex (one not
+  // perpendicular to the stronger ones kept) only splits faces into slivers the collapses must
+  // undo: with a budget, the planes are the strongest and those perpendicular to it.
+  if (options.meshing.targetFaces > 0 && planes.size() > 1) {
+    std::vector<SymmetryPlane> pairing;
+    for (const SymmetryPlane& p : planes) {
+      bool perpendicular = true;
+      for (const SymmetryPlane& q : pairing) perpendicular &= perpendicularPlanes(p.plane, q.plane);
+      if (perpendicular) pairing.push_back(p);
+    }
+    planes = std::move(pairing);
+  }
   // The move towards the midway surface of the first plane, on a copy with the same connectivity
   // (detection's per-face support stays valid for its faces).
   const double amount = result.symmetry.amount;
