@@ -18,13 +18,15 @@ def without_times(report):
     for section in ("remesh",):
         r[section].pop("timings", None)
     r.pop("detect_timings", None)
+    r.pop("attributes", None)  # what the file's colours became: arrays have none
     return r
 
 
 def test_remesh_from_python_equals_the_cli(tmp_path, cli, mask):
     cli_out, cli_report = tmp_path / "cli.ply", tmp_path / "cli.json"
+    # The demo mask is coloured; arrays carry no colours, so the CLI drops them too.
     subprocess.run([cli, "run", str(mask), "-o", str(cli_out), "--report", str(cli_report), "--quiet",
-                    "--faces", "400", "--grid", "64", "--seed", "3"], check=True)
+                    "--faces", "400", "--grid", "64", "--seed", "3", "--no-attributes"], check=True)
     v, f, _ = symremesh.load(mask)
     r = symremesh.remesh(v, f, "detect", **OPTIONS)
     py_out = tmp_path / "py.ply"
