@@ -111,7 +111,7 @@ class Collapser {
   void collapse(int u, int w);
   bool apply(int a, int b, const Plan& plan);
   void rollback();
-  void pushEdgesOf(int v);
+  void pushEdgesOf(int v, const std::vector<int>& skip);
   void rebuildHeap();
   CollapseResult output() const;
   // Journal of one operation.
@@ -432,12 +432,12 @@ Plan Collapser::plan(int a, int b) const {
   return p;
 }
 
-// The faces around edge (a, b) that survive its collapse, the lines from its ends, its link.
+// The faces around edge (a, b), the two it removes too (their swept volume is part of the
+// error, as in Lindstrom and Turk), the lines from its ends, its link.
 void Collapser::starOf(int a, int b, const std::vector<int>& on, EdgeStar& star) const {
   star.clear();
   auto holds = [&](const std::array<int, 3>& t, int v) { return t[0] == v || t[1] == v || t[2] == v; };
-  for (int f : vfaces_[a])
-    if (!holds(tri_[f], b)) star.triangles.push_back({pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]});
+  for (int f : vfaces_[a]) star.triangles.push_back({pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]});
   for (int f : vfaces_[b])
     if (!holds(tri_[f], a)) star.triangles.push_back({pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]});
   for (int end : {a, b}) {
@@ -728,17 +728,26 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
   }
   report_.collapses += done;
   if (o.classes > 1) ++report_.mirroredOperations;
-  // The edges at the survivors get new costs; those at their neighbours (memoryless costs that
-  // changed too) are recomputed when they come up, and go back into the queue if they rose.
-  for (int c = 0; c < o.classes; ++c) ++version_[survivor[c]];
-  for (int c = 0; c < o.classes; ++c) pushEdgesOf(survivor[c]);
+  // Every edge whose star changed gets its new cost: those at the survivors and at their
+  // neighbours (a memoryless cost that fell would otherwise wait behind its old one).
+  std::vector<int> ring;
+  for (int c = 0; c < o.classes; ++c) {
+    ring.push_back(survivor[c]);
+    neighbors(survivor[c], scratchA_);
+    ring.insert(ring.end(), scratchA_.begin(), scratchA_.end());
+  }
+  std::sort(ring.begin(), ring.end());
+  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+  for (int v : ring) ++version_[v];
+  for (int v : ring) pushEdgesOf(v, ring);
   return true;
 }
 
-void Collapser::pushEdgesOf(int v) {
-  std::vector<int> around;
-  neighbors(v, around);
-  for (int x : around) {
+// Pushes the edges at v, except those to a vertex of `skip` (sorted) below v: pushed from there.
+void Collapser::pushEdgesOf(int v, const std::vector<int>& skip) {
+  neighbors(v, scratchB_);
+  for (int x : scratchB_) {
+    if (x < v && std::binary_search(skip.begin(), skip.end(), x)) continue;
     const Plan p = plan(v, x);
     if (p.ok) heap_.push({p.cost, v, x, version_[v], version_[x]});
   }

@@ -126,29 +126,15 @@ struct Residual {
 };
 
 struct Samples {
-  std::vector<Vec3> points;     // the input side: surface vertices
-  std::vector<double> weights;  // their areas
+  std::vector<Vec3> points;     // the input side: points on the surface
+  std::vector<double> weights;  // the area each stands for
 };
 
-// The input side's points: every vertex, weighted by its area, up to kMaxSamplesPerSide vertices;
-// on a larger input as many area-uniform points, stratified and drawn by a fixed generator (a
-// stride over the vertices follows the order they were made in: on a subdivided mesh it kept
-// mostly one kind of vertex).
+// The input side's points: area-uniform, stratified and drawn by a fixed generator. Not the
+// input's vertices: on a curved surface they lie off its faces, and a fit to them pulls the
+// output off the surface.
 Samples surfaceSamples(const IndexedMesh& surface) {
   Samples s;
-  if (surface.numVertices() <= kMaxSamplesPerSide) {
-    std::vector<double> area(surface.numVertices(), 0.0);
-    for (std::size_t f = 0; f < surface.numFaces(); ++f) {
-      const double a = triangleArea(surface, f) / 3.0;
-      for (int v : surface.triangles[f]) area[v] += a;
-    }
-    for (std::size_t v = 0; v < surface.numVertices(); ++v) {
-      if (!(area[v] > 0.0)) continue;
-      s.points.push_back(surface.positions[v]);
-      s.weights.push_back(area[v]);
-    }
-    return s;
-  }
   std::vector<double> cumulative(surface.numFaces());
   double total = 0.0;
   for (std::size_t f = 0; f < surface.numFaces(); ++f) cumulative[f] = total += triangleArea(surface, f);
@@ -214,7 +200,7 @@ Vec3 unitNormal(const std::vector<Vec3>& x, const std::array<int, 3>& t) {
 // sides averaged).
 // The input surface as the fit reads it: its tree, its area-weighted vertex normals (interpolated
 // over a face they are continuous across edges, so a point whose closest point lies on an edge
-// gets one direction whichever face the tree returns) and its vertex samples.
+// gets one direction whichever face the tree returns) and its samples.
 struct Target {
   const IndexedMesh& mesh;
   TriangleTree tree;

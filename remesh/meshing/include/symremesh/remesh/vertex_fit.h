@@ -1,8 +1,8 @@
 // Least-squares fit of the output's vertex positions to the input surface, symmetry kept exact.
 // Not in the paper: VSA places every anchor on its proxy planes, which for a curved patch lie off
 // the surface (outside it at the patch rims). The fit moves the vertices of the output mesh to
-// lower the two-sided squared distance to the input (the RMSD's two halves: input vertices to the
-// output, by their vertex areas; quadrature points of the output triangles to the input, by the
+// lower the two-sided squared distance to the input (the RMSD's two halves: area-uniform points of the
+// input to the output; quadrature points of the output triangles to the input, by the
 // triangle areas), by damped Gauss-Newton steps with point-to-plane residuals. Vertices that are
 // each other's exact mirror image in a plane (or their own: on the plane) move as one: a group of
 // them shares one displacement mapped by the reflections, restricted to the subspace every
