@@ -205,6 +205,7 @@ int main(int argc, char** argv) {
   // --- remesh ---
   RunOptions rem;
   rem.planeSource = PlaneSource::kNone;
+  rem.evaluate = false;  // the simplification alone; run (and --evaluate) measure the result
   PlaneArgs remPlanes;
   CLI::App* remesh = app.add_subcommand("remesh", "simplify with the given planes (plain VSA without planes)");
   remesh->add_option("input", rem.input, "input mesh (OBJ, PLY, OFF, STL, glTF)")->required();
@@ -212,6 +213,8 @@ int main(int argc, char** argv) {
   addRemeshOptions(remesh, rem);
   addPlaneOptions(remesh, remPlanes, false);
   remesh->add_option("--report", rem.reportPath, "write the JSON report");
+  remesh->add_flag("--evaluate", rem.evaluate,
+                   "also measure the result against the input (RMSD, Hausdorff, symmetry; in the report and the summary line)");
   remesh->add_flag("--force,-f", common.force, "overwrite existing output files");
 
   // --- run ---

@@ -236,7 +236,7 @@ TEST_F(Cli, GenerateRunAndEvaluateEndToEnd) {
     const Outcome s =
         run("--quiet remesh " + path("mask.ply") + " -o " + path("symmetry.obj") +
             " --force --proxies 20 --iterations 10 --plane 1,0,0," +
-            std::to_string(0.01 * diagonal) + " --symmetry " + value + " --report " + report);
+            std::to_string(0.01 * diagonal) + " --symmetry " + value + " --evaluate --report " + report);
     EXPECT_EQ(s.code, 0) << s.err;
     return nlohmann::json::parse(slurp(report));
   };
@@ -733,6 +733,21 @@ TEST_F(Cli, HelpInTwoLevelsAndARunEndsWithItsSummary) {
   EXPECT_NE(last.find("r.ply: "), std::string::npos) << last;
   EXPECT_NE(last.find(" faces, RMSD "), std::string::npos) << last;
   EXPECT_NE(last.find("vertices paired"), std::string::npos) << last;
+  // remesh simplifies only; --evaluate adds the measurement to its report and summary.
+  auto remeshed = [&](const std::string& extra) {
+    const Outcome r = run("remesh " + path("m.ply") + " -o " + path("q.ply") + " --force --faces 300 --iterations 5"
+                          " --report " + path("q.json") + extra);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const std::string line = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);
+    return std::make_pair(line, nlohmann::json::parse(slurp(path("q.json"))));
+  };
+  const auto [plainLine, plain] = remeshed("");
+  EXPECT_FALSE(plain.contains("evaluate"));
+  EXPECT_EQ(plainLine.find("RMSD"), std::string::npos) << plainLine;
+  EXPECT_NE(plainLine.find("q.ply: "), std::string::npos) << plainLine;
+  const auto [measuredLine, measured] = remeshed(" --evaluate");
+  EXPECT_TRUE(measured["evaluate"].contains("rmsd"));
+  EXPECT_NE(measuredLine.find(" faces, RMSD "), std::string::npos) << measuredLine;
 }
 
 // glTF in and out: the painted demo mask as .gltf, a skipped points primitive shown as a warning,
