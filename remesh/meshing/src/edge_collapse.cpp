@@ -139,7 +139,6 @@ class Collapser {
   double diagonal_ = 1.0;
   double cosMaxTurn_ = 0.5;
   double minQuality_ = 0.05;
-  bool movingIntersections_ = false;  // a face may come to meet one its region already met
   BoxTree tree_;
   std::priority_queue<HeapEntry> heap_;
   CollapseReport report_;
@@ -691,7 +690,7 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
         const int i = alive[k];
         if (box.overlaps(boxes[k]) && trianglesIntersect(now[k], tri_[affected[i]], pg, tri_[g]) &&
             !trianglesIntersect(beforeCorners[i], beforeTri[i], pg, tri_[g]) &&
-            !(movingIntersections_ && metBefore()))
+            !metBefore())
           bad = true;
       }
     });
@@ -794,13 +793,11 @@ CollapseResult Collapser::run() {
       }
       if (keepStructure_) report_.structureFaces = faces_;
       // Still above the budget: the same checks, looser (a face may turn up to 90 and then 120
-      // degrees, keep a fifth and then a fiftieth of the quality; an intersection the input has
-      // may move along the faces around it), before giving up.
+      // degrees, keep a fifth and then a 25th of the quality), before giving up.
       if (target > 0 && relaxations < kRelaxations) {
         ++relaxations;
         cosMaxTurn_ = std::cos((options_.maxNormalTurn + 30.0 * relaxations) * M_PI / 180.0);
         minQuality_ = options_.minQuality * std::pow(0.2, relaxations);
-        movingIntersections_ = true;
         passes = 0;
         applied = 0;
         rebuildHeap();

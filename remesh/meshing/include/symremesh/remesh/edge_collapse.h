@@ -8,7 +8,9 @@
 // lines keep their place). It is done only when the mesh stays a 2-manifold with the input's
 // topology (link condition; no component shrinks below a tetrahedron or a triangle; no border
 // loop closes), no face degenerates or turns over, and no face comes to intersect a face it did
-// not intersect before (a dynamic box tree of the faces). With mirror maps, a collapse is done
+// not intersect before (a dynamic box tree of the faces), unless that face met the collapse's
+// region before: an intersection the input has may move along the faces around it (held in
+// place, it keeps the faces there from collapsing at all). With mirror maps, a collapse is done
 // together with all its mirror images, their vertices placed as the exact reflections of the one
 // computed (on the plane where an image is the edge itself), so exact mirror images stay exact.
 //
@@ -19,8 +21,7 @@
 // vertex per corner where nothing blocks them, the paper's triangulation of anchors and secondary
 // points. A budget below that goes on without the patch borders (mesh borders stay); one still
 // not met goes on with looser checks (turns up to 90, then 120 degrees, a fifth, then a 25th of
-// the quality, and an intersection the input has may move to the faces around it) before the
-// result says the budget is below what the input allows.
+// the quality) before the result says the budget is below what the input allows.
 #pragma once
 
 #include "symremesh/core/plane.h"
