@@ -25,7 +25,9 @@ bool isMeshFile(const fs::path& p) {
   }
 }
 
-nlohmann::json itemSummary(const nlohmann::json& report) {
+}  // namespace
+
+nlohmann::json batchItemSummary(const nlohmann::json& report) {
   nlohmann::json s;
   if (report.contains("repair")) s["input_faces"] = report["repair"]["output_faces"];
   if (report.contains("output")) s["output_faces"] = report["output"]["faces"];
@@ -49,8 +51,6 @@ nlohmann::json itemSummary(const nlohmann::json& report) {
   }
   return s;
 }
-
-}  // namespace
 
 std::vector<std::string> expandInputs(const std::vector<std::string>& inputs) {
   std::vector<std::string> files;
@@ -135,7 +135,7 @@ BatchResult runBatch(const BatchOptions& options, const LogCallback& log) {
           const RunResult r = runPipeline(runs[i], {}, [&](const std::string& line) {
             if (line.rfind("warning", 0) == 0) say(fs::path(files[i]).filename().string() + ": " + line);
           });
-          item.summary = itemSummary(r.report);
+          item.summary = batchItemSummary(r.report);
         } catch (const Error& e) {
           item.exitCode = static_cast<int>(e.exitCode());
           item.error = e.what();

@@ -4,6 +4,8 @@
 
 #include "symremesh/core/errors.h"
 #include "symremesh/core/parallel.h"
+#include "symremesh/pipeline/atomic_file.h"
+#include "symremesh/pipeline/batch.h"
 #include "symremesh/pipeline/planes_file.h"
 #include "symremesh/pipeline/report.h"
 #include "symremesh/pipeline/run.h"
@@ -132,6 +134,7 @@ void readRemeshOptions(OptionReader& r, RunOptions& o) {
   r.read("fit_iterations", o.remeshOptions.meshing.fit.iterations);
   r.read("proxy_map", o.proxyMap);
   r.read("render", o.renderFolder);
+  r.read("attributes", o.attributes);
   readDetectOptions(r, o.detect);
 }
 
@@ -210,5 +213,17 @@ nlohmann::json evaluateCall(const IndexedMesh& original, const IndexedMesh& resu
 nlohmann::json checkPlanes(const nlohmann::json& planes) {
   return planesToJson(parseGivenPlanes(planes));
 }
+
+std::vector<std::string> expandInputsCall(const std::vector<std::string>& inputs) {
+  return expandInputs(inputs);
+}
+
+std::string expandTemplateCall(const std::string& pattern, const std::string& input) {
+  return expandTemplate(pattern, input);
+}
+
+nlohmann::json batchItemSummaryCall(const nlohmann::json& report) { return batchItemSummary(report); }
+
+void checkOutputPathCall(const std::string& path, bool overwrite) { checkOutputPath(path, overwrite); }
 
 }  // namespace symremesh::python

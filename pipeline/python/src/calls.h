@@ -51,4 +51,13 @@ nlohmann::json evaluateCall(const IndexedMesh& original, const IndexedMesh& resu
 // fields).
 nlohmann::json checkPlanes(const nlohmann::json& planes);
 
+// The CLI's batch mode pieces that the Python batch (symremesh.batch) shares, so that both name
+// and check files alike: the mesh files of files and folders (folders sorted, non-recursive), a
+// {name} template for one input, a file's summary entry from its report, the output-path check
+// (OutputError for a missing folder, or an existing file without overwrite).
+std::vector<std::string> expandInputsCall(const std::vector<std::string>& inputs);
+std::string expandTemplateCall(const std::string& pattern, const std::string& input);
+nlohmann::json batchItemSummaryCall(const nlohmann::json& report);
+void checkOutputPathCall(const std::string& path, bool overwrite);
+
 }  // namespace symremesh::python

@@ -11,6 +11,7 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <cmath>
 #include <cstring>
@@ -405,4 +406,14 @@ PYBIND11_MODULE(_symremesh, m) {
   m.def(
       "check_planes", [](py::object planes) { return fromJson(checkPlanes(toJson(planes))); },
       py::arg("planes"), "The planes as complete planes-file dicts; ValueError for a bad one.");
+  m.def("expand_inputs", &expandInputsCall, py::arg("inputs"),
+        "The mesh files of files and folders, as `symremesh run` expands them (InputError).");
+  m.def("expand_template", &expandTemplateCall, py::arg("pattern"), py::arg("input"),
+        "The pattern with every {name} replaced by the input's file name without extension.");
+  m.def(
+      "item_summary",
+      [](py::object report) { return fromJson(batchItemSummaryCall(toJson(report))); },
+      py::arg("report"), "A file's entry in a batch summary, from its report.");
+  m.def("check_output_path", &checkOutputPathCall, py::arg("path"), py::arg("overwrite"),
+        "OutputError where the folder is missing or not writable, or the file exists without overwrite.");
 }

@@ -41,6 +41,10 @@ std::vector<std::string> expandInputs(const std::vector<std::string>& inputs);
 // Replaces every {name} in `pattern` by the stem of `input`.
 std::string expandTemplate(const std::string& pattern, const std::string& input);
 
+// A file's entry in the summary, from its report: faces in and out, proxies, planes, RMSD,
+// symmetry error and validity (the Python batch on Dask writes the same entries).
+nlohmann::json batchItemSummary(const nlohmann::json& report);
+
 // Checks the templates and every output path before any work (UsageError / OutputError), then runs.
 BatchResult runBatch(const BatchOptions& options, const LogCallback& log = {});
 
