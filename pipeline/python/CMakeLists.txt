@@ -7,7 +7,7 @@ set(SYMREMESH_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/symremesh)
 # $ORIGIN: the add-on zip bundles the shared libraries it needs beside the module (scripts/make-blender-addon).
 set_target_properties(_symremesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SYMREMESH_PYTHON_PACKAGE}
                                             INSTALL_RPATH "$ORIGIN" BUILD_RPATH "$ORIGIN")
-set(SYMREMESH_PYTHON_FILES __init__.py __init__.pyi py.typed)
+set(SYMREMESH_PYTHON_FILES __init__.py __init__.pyi batch.py py.typed)
 foreach(f ${SYMREMESH_PYTHON_FILES})
   configure_file(symremesh/${f} ${SYMREMESH_PYTHON_PACKAGE}/${f} COPYONLY)
 endforeach()

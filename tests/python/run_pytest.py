@@ -23,8 +23,10 @@ class Outcomes:
             self.skipped += 1
 
 
-outcomes = Outcomes()
-code = pytest.main(["-q", "-rs", "-p", "no:cacheprovider", *sys.argv[1:]], plugins=[outcomes])
-if code == 0 and outcomes.ran == 0 and outcomes.skipped > 0:
-    sys.exit(77)
-sys.exit(int(code))
+# Guarded: the Dask tests' worker processes are spawned, and a spawned process imports this file.
+if __name__ == "__main__":
+    outcomes = Outcomes()
+    code = pytest.main(["-q", "-rs", "-p", "no:cacheprovider", *sys.argv[1:]], plugins=[outcomes])
+    if code == 0 and outcomes.ran == 0 and outcomes.skipped > 0:
+        sys.exit(77)
+    sys.exit(int(code))
