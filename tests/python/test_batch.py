@@ -218,3 +218,16 @@ def test_the_command_line(inputs, cluster, tmp_path):
                            timeout=120)
     assert usage.returncode == 2
     assert usage.stderr.strip().count("\n") == 0 and "needs {name}" in usage.stderr
+
+
+def test_no_worker_left_ends_the_batch(inputs, tmp_path):
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=0, processes=True, host="127.0.0.1", dashboard_address=None) as empty, \
+            Client(empty) as client:
+        start = time.monotonic()
+        summary = remesh_collection([inputs / "m00.ply", inputs / "m01.obj"], str(tmp_path / "{name}.ply"),
+                                    client=client, no_worker_timeout=1.0, **OPTIONS)
+    assert time.monotonic() - start < 30
+    assert summary["failed"] == 2 and all("no worker" in e["error"] for e in summary["files"])
+    assert outputs_of(tmp_path) == ["summary.json"]
