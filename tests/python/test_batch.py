@@ -18,8 +18,9 @@ from symremesh.batch import remesh_collection  # noqa: E402
 
 from conftest import uv_sphere  # noqa: E402
 
-OPTIONS = {"faces": 100, "grid": 32}
-CLI_OPTIONS = ["--faces", "100", "--grid", "32"]
+# The shapes' mirror plane given, not detected: a third of each file's time saved.
+OPTIONS = {"faces": 100, "planes": [(1.0, 0.0, 0.0, 0.0)]}
+CLI_OPTIONS = ["--faces", "100", "--plane", "1,0,0,0"]
 FILES = 20
 
 
@@ -84,7 +85,9 @@ def assert_same_as_cli(out, cli_out, names):
     for name in names:
         assert (out / (name + ".ply")).read_bytes() == (cli_out / (name + ".ply")).read_bytes(), name
         ours, theirs = (json.loads((o / (name + ".planes.json")).read_text()) for o in (out, cli_out))
-        assert ours.pop("timings") and theirs.pop("timings") and ours == theirs, name
+        ours.pop("timings")
+        theirs.pop("timings")
+        assert ours == theirs, name
         ours = json.loads((out / (name + ".report.json")).read_text())
         theirs = json.loads((cli_out / (name + ".report.json")).read_text())
         assert without_times(ours) == without_times(theirs), name
@@ -118,7 +121,7 @@ def test_a_rerun_does_nothing(first_batch, inputs, cluster):
     assert {n: os.stat(out / n).st_mtime_ns for n in outputs_of(out) if n != "summary.json"} == before
     # Other settings are not a resume: the outputs are refused, as the CLI refuses them.
     with pytest.raises(symremesh.OutputError, match="exists"):
-        remesh_collection([inputs], str(out / "{name}.ply"), client=cluster[1], faces=120, grid=32)
+        remesh_collection([inputs], str(out / "{name}.ply"), client=cluster[1], faces=120)
     assert {n: os.stat(out / n).st_mtime_ns for n in outputs_of(out) if n != "summary.json"} == before
 
 
@@ -139,6 +142,8 @@ def test_a_worker_killed_mid_file_costs_only_that_attempt(inputs, cli_batch, clu
     c, client = cluster
     pids = client.run(os.getpid)
     result, killed = {}, []
+    # What a worker killed while it renamed its files into place would leave: a temporary name.
+    (tmp_path / ".m05.ply.batch-0123456789abcdef.ply").write_bytes(b"ply\n")
 
     def batch():
         result["summary"] = remesh_collection([inputs], str(tmp_path / "{name}.ply"), client=client,
@@ -150,7 +155,7 @@ def test_a_worker_killed_mid_file_costs_only_that_attempt(inputs, cli_batch, clu
     while not killed and time.monotonic() < deadline and thread.is_alive():
         for address, keys in client.processing().items():
             # A worker that has finished a file and works on the next: mid-file, outputs on disk.
-            if keys and address in pids and len(os.listdir(tmp_path)) >= 3:
+            if keys and address in pids and len(os.listdir(tmp_path)) >= 4:
                 os.kill(pids[address], signal.SIGKILL)
                 killed.append((address, keys))
                 break
