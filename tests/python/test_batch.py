@@ -11,17 +11,22 @@ import time
 
 import pytest
 
-pytest.importorskip("distributed", reason="symremesh.batch needs python3-distributed (scripts/bootstrap installs it)")
+import symremesh
+from symremesh.batch import remesh_collection  # imports distributed only when called
 
-import symremesh  # noqa: E402
-from symremesh.batch import remesh_collection  # noqa: E402
-
-from conftest import uv_sphere  # noqa: E402
+from conftest import uv_sphere
 
 # The shapes' mirror plane given, not detected: a third of each file's time saved.
 OPTIONS = {"faces": 100, "planes": [(1.0, 0.0, 0.0, 0.0)]}
 CLI_OPTIONS = ["--faces", "100", "--plane", "1,0,0,0"]
 FILES = 20
+
+
+@pytest.fixture(autouse=True)
+def distributed():
+    # Per test, not at import: run_pytest.py reports a suite whose tests all skipped as skipped.
+    return pytest.importorskip("distributed", reason="symremesh.batch needs python3-distributed "
+                                                     "(scripts/bootstrap installs it)")
 
 
 def without_times(report):
@@ -60,7 +65,8 @@ def cli_batch(tmp_path_factory, inputs, cli):
 
 @pytest.fixture(scope="module")
 def cluster():
-    import dask
+    dask = pytest.importorskip("dask")
+    pytest.importorskip("distributed", reason="symremesh.batch needs python3-distributed (scripts/bootstrap installs it)")
     from distributed import Client, LocalCluster
 
     with dask.config.set({"distributed.scheduler.allowed-failures": 3}):
@@ -138,7 +144,7 @@ def test_a_resumed_batch_redoes_only_what_is_missing(first_batch, inputs, cluste
     assert (tmp_path / "m07.ply").read_bytes() == (out / "m07.ply").read_bytes()
 
 
-def test_a_worker_killed_mid_file_costs_only_that_attempt(inputs, cli_batch, cluster, tmp_path):
+def test_a_worker_killed_mid_file_costs_only_that_attempt(cluster, inputs, cli_batch, tmp_path):
     c, client = cluster
     pids = client.run(os.getpid)
     result, killed = {}, []

@@ -222,8 +222,12 @@ std::string expandTemplateCall(const std::string& pattern, const std::string& in
   return expandTemplate(pattern, input);
 }
 
-nlohmann::json batchItemSummaryCall(const nlohmann::json& report) { return batchItemSummary(report); }
+nlohmann::json batchItemSummaryCall(const nlohmann::json& report) {
+  return batchItemSummary(report);
+}
 
-void checkOutputPathCall(const std::string& path, bool overwrite) { checkOutputPath(path, overwrite); }
+void checkOutputPathCall(const std::string& path, bool overwrite) {
+  checkOutputPath(path, overwrite);
+}
 
 }  // namespace symremesh::python

@@ -415,5 +415,6 @@ PYBIND11_MODULE(_symremesh, m) {
       [](py::object report) { return fromJson(batchItemSummaryCall(toJson(report))); },
       py::arg("report"), "A file's entry in a batch summary, from its report.");
   m.def("check_output_path", &checkOutputPathCall, py::arg("path"), py::arg("overwrite"),
-        "OutputError where the folder is missing or not writable, or the file exists without overwrite.");
+        "OutputError where the folder is missing or not writable, or the file exists without "
+        "overwrite.");
 }
