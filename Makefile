@@ -22,8 +22,10 @@ configure: bootstrap
 build: configure
 	@$(CMAKE) --build $(BUILD) -j $(JOBS)
 
-# The full pipeline on the embedded default model (a procedural, scan-like mask).
-demo: build
+# The full pipeline on the embedded default model (a procedural, scan-like mask). Builds only the
+# CLI and its libraries, so a fresh clone gets to its first result without compiling the tests.
+demo: configure
+	@$(CMAKE) --build $(BUILD) -j $(JOBS) --target symremesh
 	@mkdir -p out/demo
 	$(SYMREMESH) generate mask -o out/demo/mask.ply --force
 	$(SYMREMESH) run out/demo/mask.ply -o out/demo/result.ply --faces 1000 \
