@@ -1,6 +1,7 @@
 // The core's triangle tree (closest point, triangle and barycentric weights) against a brute-force
 // scan and CGAL's own query, with and without hints, on procedural meshes; and Ericson's closest
 // point on a triangle.
+#include "symremesh/core/closest_point.h"
 #include "symremesh/core/triangle_tree.h"
 
 #include "shapes.h"
