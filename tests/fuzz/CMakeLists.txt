@@ -70,6 +70,7 @@ symremesh_add_fuzzer(fuzz_planes planes_file_fuzzer.cpp)
 add_executable(fuzz_seeds make_seeds.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/src/mesh_write.cpp ${PROJECT_SOURCE_DIR}/pipeline/src/atomic_file.cpp)
 target_link_libraries(fuzz_seeds PRIVATE symremesh_fuzz_readers symremesh_flags)
+target_include_directories(fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # base64.h
 
 get_property(fuzzers GLOBAL PROPERTY SYMREMESH_FUZZERS)
 add_custom_target(symremesh_fuzzers DEPENDS ${fuzzers} fuzz_seeds)

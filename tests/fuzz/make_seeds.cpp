@@ -7,6 +7,8 @@
 // property types, extra properties, face attributes, Stanford tristrips; OFF, COFF, NOFF; STL
 // ASCII and binary; glTF JSON and GLB with node transforms, index types and primitive modes.
 // Generated into the build folder, never committed.
+#include "base64.h"
+
 #include "symremesh/pipeline/mesh_io.h"
 #include "symremesh/pipeline/planes_file.h"
 
@@ -27,6 +29,7 @@ namespace fs = std::filesystem;
 using symremesh::IndexedMesh;
 using symremesh::MeshAttributes;
 using symremesh::Vec3;
+using symremesh::test::base64;
 
 namespace {
 
@@ -315,21 +318,6 @@ std::string stlBinary(const IndexedMesh& m, bool solidHeader) {
 // glTF: hand-built documents with what symremesh's writer does not write (node trees with
 // transforms, byte and short indices, strips, fans, no indices, points, VEC4 byte colours),
 // as JSON with a data: URI and as GLB.
-std::string base64(const std::string& bytes) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    std::uint32_t v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
-    out += k[v >> 18 & 63];
-    out += k[v >> 12 & 63];
-    out += i + 1 < bytes.size() ? k[v >> 6 & 63] : '=';
-    out += i + 2 < bytes.size() ? k[v & 63] : '=';
-  }
-  return out;
-}
-
 std::string glb(const std::string& json, const std::string& bin) {
   std::string j = json, b = bin;
   while (j.size() % 4) j += ' ';

@@ -1,6 +1,7 @@
 // glTF 2.0 reading and writing (gltf_io.cpp through mesh_io.h): round trips of positions,
 // indices, colours and normals; node transforms; primitive modes and skipped primitives; broken
 // files; external buffers; and files exchanged with another tool (assimp), skipped without it.
+#include "base64.h"
 #include "reader_checks.h"
 #include "shapes.h"
 #include "test_paths.h"
@@ -24,20 +25,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string base64(const std::string& bytes) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    std::uint32_t v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
-    out += k[v >> 18 & 63];
-    out += k[v >> 12 & 63];
-    out += i + 1 < bytes.size() ? k[v >> 6 & 63] : '=';
-    out += i + 2 < bytes.size() ? k[v & 63] : '=';
-  }
-  return out;
-}
+using test::base64;
 
 // A hand-built glTF document: one buffer, a view and an accessor per array.
 struct Doc {
