@@ -10,17 +10,22 @@ endif()
 
 set(SYMREMESH_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all)
 
+# symremesh_add_readers(NAME [EXCLUDE_FROM_ALL]): the readers' sources as a static library.
+function(symremesh_add_readers name)
+  add_library(${name} STATIC ${ARGN}
+    ${PROJECT_SOURCE_DIR}/pipeline/src/mesh_read.cpp
+    ${PROJECT_SOURCE_DIR}/pipeline/src/gltf_io.cpp
+    ${PROJECT_SOURCE_DIR}/pipeline/src/planes_file.cpp
+    ${PROJECT_SOURCE_DIR}/pipeline/core/src/plane.cpp)
+  target_include_directories(${name} PUBLIC
+    ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/core/include)
+  target_include_directories(${name} SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+  target_link_libraries(${name}
+    PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE symremesh_flags)
+endfunction()
+
 # The readers, instrumented for coverage feedback (-fsanitize=fuzzer-no-link).
-add_library(symremesh_fuzz_readers STATIC
-  ${PROJECT_SOURCE_DIR}/pipeline/src/mesh_read.cpp
-  ${PROJECT_SOURCE_DIR}/pipeline/src/gltf_io.cpp
-  ${PROJECT_SOURCE_DIR}/pipeline/src/planes_file.cpp
-  ${PROJECT_SOURCE_DIR}/pipeline/core/src/plane.cpp)
-target_include_directories(symremesh_fuzz_readers PUBLIC
-  ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/core/include)
-target_include_directories(symremesh_fuzz_readers SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-target_link_libraries(symremesh_fuzz_readers
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE symremesh_flags)
+symremesh_add_readers(symremesh_fuzz_readers)
 target_compile_options(symremesh_fuzz_readers PUBLIC ${SYMREMESH_FUZZ_SANITIZERS}
                                                       -fno-omit-frame-pointer -g
                                               PRIVATE -fsanitize=fuzzer-no-link)
@@ -28,16 +33,7 @@ target_link_options(symremesh_fuzz_readers PUBLIC ${SYMREMESH_FUZZ_SANITIZERS})
 
 # The same sources with clang's source-based coverage instead of the sanitizers, for the line and
 # region coverage a corpus reaches (tests/fuzz/run --coverage; not built by default).
-add_library(symremesh_fuzz_readers_coverage STATIC EXCLUDE_FROM_ALL
-  ${PROJECT_SOURCE_DIR}/pipeline/src/mesh_read.cpp
-  ${PROJECT_SOURCE_DIR}/pipeline/src/gltf_io.cpp
-  ${PROJECT_SOURCE_DIR}/pipeline/src/planes_file.cpp
-  ${PROJECT_SOURCE_DIR}/pipeline/core/src/plane.cpp)
-target_include_directories(symremesh_fuzz_readers_coverage PUBLIC
-  ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/core/include)
-target_include_directories(symremesh_fuzz_readers_coverage SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-target_link_libraries(symremesh_fuzz_readers_coverage
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE symremesh_flags)
+symremesh_add_readers(symremesh_fuzz_readers_coverage EXCLUDE_FROM_ALL)
 target_compile_options(symremesh_fuzz_readers_coverage PUBLIC -fprofile-instr-generate -fcoverage-mapping)
 target_link_options(symremesh_fuzz_readers_coverage PUBLIC -fprofile-instr-generate)
 
