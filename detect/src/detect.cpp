@@ -9,7 +9,7 @@
 //   refine    ISP on each candidate (sub-voxel accuracy), duplicates merged, then each refined
 //             against the surface itself towards exactness and measured (symmetry error,
 //             strength), the strongest kept, score = S at gridSize for the refined plane (the fine
-//             grid's work is spent only there), sorted by strength (exact-aware, issue 32)
+//             grid's work is spent only there), sorted by strength (exact-aware)
 //   support   per-face and total support of the kept planes
 #include "symremesh/detect/detect.h"
 
@@ -199,8 +199,8 @@ DetectResult detectSymmetries(const IndexedMesh& input, const DetectOptions& opt
   }
 
   // Phase 3b: parts. A part's own symmetry is rarely a maximum of the whole shape's transform
-  // (measured on two differently symmetric parts side by side: tilting the second part's plane by
-  // 6 degrees raises S from 0.49 to 0.58, the global transform mixes the parts), so every part
+  // (the global transform mixes the parts: beside another part, a part's plane tilted by a few
+  // degrees can score higher than its true one), so every part
   // holding at least kPartAreaFraction of the area, when there are two or more, adds the maxima
   // of its own coarse transform. Soups (no shared vertices) have no such parts and pay nothing.
   int partCount = 0;
@@ -284,7 +284,7 @@ DetectResult detectSymmetries(const IndexedMesh& input, const DetectOptions& opt
   // symmetry error and strength (the ranking measure; surface_refinement.h, symmetry_error.h), in
   // parallel; the strongest maxPlanes kept. Selecting by strength rather than by the ISP's
   // support lets an exact symmetry through when an approximate one of equal support is beside it
-  // (issue 32) and still prefers the true planes of parts in a scene over scene-scale approximate
+  // and still prefers the true planes of parts in a scene over scene-scale approximate
   // ones (the reason selection is not by score: docs/detect.md).
   const SurfaceProjection projection(mesh);
   const SymmetryMeasure measure(queries, index, surface.faces, std::sqrt(surface.areaPerSample),

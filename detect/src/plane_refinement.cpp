@@ -116,7 +116,7 @@ RefinedPlane refinePlane(const Plane& initial, const SurfaceSamples& queries,
     // with n = normalise(n0 + alpha a + beta b) (a, b span the tangent plane of n0) and rho = rho0 +
     // eps, points relative to `origin` for conditioning. d gamma(p) / d(alpha) = -2((a.p) n0 +
     // (n0.p - rho0) a), likewise for b, and d gamma / d eps = 2 n0. (The closed form of REFERENCE.md
-    // is the point-to-point optimum; measured here it converges only linearly, ~0.95 per round on
+    // is the point-to-point optimum; it converges only linearly, ~0.95 per round on
     // rounded shapes, because a rotation error of the plane moves the mirror points mostly
     // tangentially; this step converges in a few rounds.)
     const Vec3 n0 = plane.normal();

@@ -81,8 +81,7 @@ namespace {
 // Where the patches around an anchor are mirror images of their mirror patches
 // (kMirroredPatchOffset) the input is symmetric there, and a corresponding anchor may lie this x
 // the match distance away: on halves tessellated differently, two floods put the junction of the
-// same three patches a few edges apart (the teapot at 100 proxies, seed 0: 3.5e-2 of the diagonal
-// apart; paired, its symmetry error goes 1.8e-4 -> 6.6e-5).
+// same three patches a few edges apart.
 constexpr double kWideMatchFactor = 2.0;
 }  // namespace
 

@@ -198,9 +198,8 @@ ChordSet traceChords(const PatchMesh& mesh, std::vector<char>& isAnchor) {
   }
 
   // Phase 3b: a mirror image made an anchor in phase 3 can lie inside a chord traced before it;
-  // such chords split there (ShapeNet 5870d0ad at 50 proxies, seed 0: a border chord ran through
-  // such an anchor, the dual's border went through the anchor while the check expected the chord's
-  // points to be joined, and the whole output fell back to the input).
+  // such chords split there, or the dual's border would pass through the anchor where the check
+  // expects the chord's points joined, and the meshing would fall back to the input.
   std::vector<Chord> pieces;
   pieces.reserve(set.chords.size());
   for (Chord& chord : set.chords) {

@@ -62,8 +62,7 @@ int mostShared(const std::map<int, int>& shared) {
 // A small patch's mirror patch merges with it below this x the minimum size ...
 constexpr int kTwinAbsorbFactor = 2;
 // ... where the two are mirror images to within this x kMirroredPatchOffset: the centroids of
-// small patches of different shapes differ more (planted halves at 5,120 faces, seeds 1 ... 30:
-// 28 -> 29 within 1e-4 against 1x; validity sweep RMSD 1.001x, Max Planck at 600 proxies 1.006x).
+// small patches differ more than those of large ones for the same shape.
 constexpr double kTwinOffsetFactor = 2.0;
 
 // Merges every patch with fewer than `fraction` x the mean faces per patch (at least 4) into the
@@ -74,12 +73,9 @@ constexpr double kTwinOffsetFactor = 2.0;
 // `mirrorPlane`) when that one is small too, or below kTwinAbsorbFactor x the minimum and a mirror
 // image (kTwinOffsetFactor); such pairs go first, each into its best neighbour, ties broken
 // towards a neighbour whose mirror is the twin's best, and the twin into that mirror where it is
-// among its best. A patch without neighbours of its own (a whole component) stays. Merged one at
-// a time, smallest first with ties broken by index, a mirrorless speck grew one side of a pair
-// past the minimum and the other side merged alone (suzanne, 50 proxies, seed 2: a proxy with a
-// patch on one side only, 15 of 96 anchors unpaired, symmetry error 4.3e-4; at seeds 0 ... 7,
-// 4 -> 7 within 1e-4); the fit among equals instead of the index gave the validity sweep's 66
-// outputs 0.99x the RMSD and 0.92x the symmetry error. Needs facePatch and oppositeFace.
+// among its best. A patch without neighbours of its own (a whole component) stays. Pairs go first
+// because, merged one at a time, a mirrorless speck can grow one side of a pair past the minimum
+// and leave the other side to merge alone. Needs facePatch and oppositeFace.
 void absorbSmallPatches(PatchMesh& pm, double fraction, const std::vector<int>& mirrorOf,
                         const std::vector<int>& mirrorPlane) {
   const int nf = pm.numFaces();
@@ -248,18 +244,15 @@ constexpr double kMirrorLabelFit = 2.0;            // new squared normal deviati
 constexpr double kMirrorLabelMinDeviation = 0.01;  // ... or <= 0.01 (about 6 degrees)
 // ... or, where the input is symmetric at the face (isMirrorImage), <= 0.5 (41 degrees). Two
 // floods over the halves of an exactly mirrored mesh still part ways where two proxies fit about
-// equally, and the fit guard kept the follower side's own labels there (face.obj, 50 proxies,
-// seed 6: one proxy with 621 and 2 faces on the two sides, symmetry error 4.4e-4; 8 of 8 seeds
-// exact at 50 and 100 proxies with this, 7 and 6 without). Without the 0.5 bound, faces whose
-// mirror face fits its own proxy badly moved too: a ShapeNet soup at 100 proxies went from RMSD
-// 1.97e-3 to 3.50e-3 (bounds up to 1.0: 1.96e-3).
+// equally, and the fit guard alone would keep the follower side's own labels there; the 0.5
+// bound keeps faces whose mirror face fits its own proxy badly from moving.
 constexpr double kMirrorLabelMaxDeviation = 0.5;
 
 // Relabels the supported faces on the negative side of each plane as the mirror image of the
 // positive side: a face takes the mirror patch of the patch its mirror face is in, where both that
 // patch's proxy and the face's current proxy hold a patch on each side and the face fits the new
-// plane about as well (the fit guard: without it Max Planck, whose halves differ by 4.8e-3 of the
-// diagonal, lost 17 % of RMSD at 600 proxies). Two floods over halves
+// plane about as well (the fit guard: on a scan whose halves differ, copied labels that fit badly
+// cost RMSD). Two floods over halves
 // tessellated differently leave boundaries that mirror only approximately, so junctions of three
 // patches (anchors) on one side need not have a counterpart on the other; copied labels make the
 // follower side's patch layout the lead side's. Then every patch keeps only its largest piece

@@ -26,8 +26,8 @@ using Vec9 = Eigen::Matrix<double, 9, 1>;
 
 constexpr std::size_t kMaxSamplesPerSide = 10000;  // residuals per side and step at most
 constexpr double kMaxTurnCos = 0.17;               // a face may turn by at most 80 degrees (60:
-                                                   // 4 ... 5 % more RMSD on the bunny, Igea and
-                                                   // the sacrum-sized mesh, the steps held back)
+                                                   // holds back steps and leaves 4 ... 5 % more
+                                                   // RMSD)
 
 // Mirror groups: δ_v = L_v δ_root, and the root's displacement lies in the span of `basis`.
 struct MirrorGroups {
@@ -132,8 +132,8 @@ struct Samples {
 
 // The input side's points: every vertex, weighted by its area, up to kMaxSamplesPerSide vertices;
 // on a larger input as many area-uniform points, stratified and drawn by a fixed generator (a
-// stride over the vertices follows the order they were made in: on a subdivided mesh it kept
-// mostly one kind of vertex).
+// stride over the vertices would follow the order they were made in, and on a subdivided mesh
+// keep mostly one kind of vertex).
 Samples surfaceSamples(const IndexedMesh& surface) {
   Samples s;
   if (surface.numVertices() <= kMaxSamplesPerSide) {

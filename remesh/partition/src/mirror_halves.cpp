@@ -32,8 +32,7 @@ void MirrorHalvesOptions::validate() const {
 namespace {
 
 // A face's twin: the face whose centroid is its reflected centroid within this x the diagonal
-// (a detected plane is placed to about 1e-6 of it: afa80697…, one of the ShapeNet soups, mirrors
-// vertex for vertex within 6.8e-6 about its detected plane).
+// (a detected plane is placed to about 1e-6 of it, so exact mirror images match within a few 1e-6).
 constexpr double kTwinDistance = 1e-5;
 // A component whose faces all have twins is left as it is (to rounding of the area sums).
 constexpr double kTwinnedFraction = 1.0 - 1e-9;

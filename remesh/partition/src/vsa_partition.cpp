@@ -252,8 +252,7 @@ struct VsaPartitioner::Impl {
       if (mirrored.plane >= 0) {
         // Only at the planes the mirror plane maps onto themselves (itself, planes perpendicular
         // to it): the kept side was cut at any other plane q and the reflected side along q's
-        // image, so cutting that side at q too would leave the mesh no mirror image of itself
-        // (suzanne with 3 planes at 30 proxies: 2 of 79 anchors unpaired, symmetry error 1.1e-3).
+        // image, so cutting that side at q too would leave the mesh no mirror image of itself.
         std::vector<Plane> invariant;
         std::vector<int> planeOf;
         for (std::size_t k = 0; k < part.planes.size(); ++k)
@@ -420,10 +419,8 @@ struct VsaPartitioner::Impl {
 
     // A face whose twin is free takes it along into the paired patch (when that patch is empty
     // or the twin touches it), so that over a symmetric input the two floods cannot part ways
-    // where two proxies fit about equally: there the queue broke the equal errors of coplanar
-    // faces by index, and rounding, one way on each side (suzanne, run, 50 proxies, seed 15:
-    // 908 of 960 faces mirrored, symmetry error 1.1e-3; now 952, the rest without twins, and
-    // exact).
+    // where two proxies fit about equally (the queue would break the equal errors of coplanar
+    // faces by index and rounding, one way on each side).
     auto pairedSlotOfTwin = [&](int f, int p, int t) {
       const FloodFace& face = floodFaces[f];
       if (face.twin < 0 || floodState[face.twin].slot >= 0 || (t > 0 && t != face.symmetry + 1))
@@ -487,11 +484,8 @@ struct VsaPartitioner::Impl {
   // all (fewer than half the faces of each have their mirror face in the other) are one proxy
   // fitting two unrelated regions: where the surface is symmetric at the larger patch's seed (its
   // mirror face is its mirror image, in the component of the smaller patch), the smaller patch
-  // restarts there. face.obj (halves sharing most vertices, not their triangles; planes given, 50
-  // proxies) kept a proxy of 22 faces on one side and 343 on the other, whose mirror images
-  // belonged to two other proxies: 1.5e-4 of the diagonal at seed 0, 2.4e-4 at seed 3, both exact
-  // now. Without the mirror-image condition the rule also fires on scans whose halves differ,
-  // where such proxies fit better: 1.024x RMSD over the shared meshes of the validity sweep.
+  // restarts there. The mirror-image condition keeps the rule off scans whose halves differ, where
+  // such proxies fit better.
   void computeSeeds(const FaceBuckets& buckets) {
     const int numT = numTransforms();
     std::vector<std::vector<Seed>> perProxy(numProxies());
@@ -562,8 +556,7 @@ struct VsaPartitioner::Impl {
 
   // A proxy the flood left without a face has no seed for the next one: one such proxy per flood
   // restarts at the worst face of the worst region, as teleportation places a proxy (a mirror
-  // patch's twin seed can take an empty proxy's only seed face: ShapeNet df67f38c, 11
-  // components, at 12 proxies kept 2 proxies empty through every iteration).
+  // patch's twin seed can take an empty proxy's only seed face, which leaves it empty for good).
   void reseedAnEmptyProxy(const FaceBuckets& buckets) {
     int empty = -1;
     for (int p = 0; p < numProxies() && empty < 0; ++p)
@@ -871,9 +864,8 @@ PartitionResult partitionSurface(const SurfaceMesh& mesh, const std::vector<Symm
 
   // Phase 2: Lloyd iterations; teleport when the energy stops dropping, stop when that fails or
   // when the iterations came back to a state they teleported from before. The teleport is a
-  // function of the state, so it would go round the same cycle again (23 of the 66 runs of the
-  // validity sweep did, spending up to their last 20 of 30 iterations there; the energies of a
-  // cycle repeat exactly, and the best state is the same).
+  // function of the state, so it would go round the same cycle again (the energies of a cycle
+  // repeat exactly, and so does its best state).
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> teleportedFrom;
   for (int i = 0; i < options.iterations; ++i) {

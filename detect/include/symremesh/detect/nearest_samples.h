@@ -34,10 +34,9 @@ class NearestSampleIndex {
   // walk from that point to a nearer neighbour (among its kGraphNeighbours nearest points) while
   // there is one, about 15 times cheaper than the tree. The walk's end is returned whatever its
   // distance (the caller compares it with its bound, and starts from it next time); it can be a
-  // point that is nearest only among its neighbours (measured on the bunny's ISP queries after a
-  // plane step: 17 of 3005 answers; looking one ring further made it 4 but cost a quarter of
-  // detect's time). Where index[i] < 0 the tree answers within maxDistance (-1 when none). The
-  // neighbour graph is built on the first call.
+  // point that is nearest only among its neighbours (a few answers in a thousand; looking one ring
+  // further would cost a quarter of detect's time). Where index[i] < 0 the tree answers within
+  // maxDistance (-1 when none). The neighbour graph is built on the first call.
   void nearestFrom(const std::vector<Vec3>& queries, double maxDistance, std::vector<int>& index,
                    std::vector<double>& distance) const;
   static constexpr int kGraphNeighbours = 10;

@@ -5,7 +5,7 @@
 //   |gamma(p_i) - q_i|^2 = |u_i|^2 - (n . u_i)^2 + 4 (n . m_i - rho)^2,
 // so for fixed matches and weights w_i the point-to-point optimum is rho = n . mbar (weighted mean)
 // and n the eigenvector of the smallest eigenvalue of 4 sum w (m - mbar)(m - mbar)^T - sum w u u^T.
-// That update converges only linearly (measured ~0.95 per round on rounded shapes: a rotation error
+// That update converges only linearly (~0.95 per round on rounded shapes: a rotation error
 // of the plane moves mirror points mostly tangentially, which point matching barely sees), so each
 // round here takes a Gauss-Newton step of the point-to-plane energy
 //   E(n, rho) = sum_i w_i (nq_i . (gamma(p_i) - q_i))^2      (nq_i: normal at the match q_i),

@@ -33,8 +33,7 @@ PlaneSupport measureSupport(const IndexedMesh& mesh, const Plane& plane,
                             const SurfaceSamples& samples, const NearestSampleIndex& index,
                             double diagonal, const SupportOptions& options);
 
-// The same measure for many planes of one mesh, cheaper per plane (the bunny's four planes: 0.16
-// -> 0.12 s of CPU, this setup included): only the
+// The same measure for many planes of one mesh, cheaper per plane: only the
 // reflections of `seeds` (a few thousand points on the surface) are searched in the tree; every
 // test point walks (NearestSampleIndex::nearestFrom) from the answer for its nearest seed, which
 // is plane-independent and found once. A walk can end at a sample nearest only among its

@@ -2,8 +2,8 @@
 // axes of its area-weighted second moments (largest first), signed by the third moment along
 // them. It depends on the surface alone, so a rigidly moved (or uniformly scaled) copy of a mesh
 // looks the same in its own frame, up to rounding, and the grid, the transform, the candidates and
-// every length measured on the bounding box are then the same in every pose (issue 32: grids built
-// in the input's own axes put the refinement's starts, and with them the end points on flat
+// every length measured on the bounding box are then the same in every pose (grids built in the
+// input's own axes would put the refinement's starts, and with them the end points on flat
 // basins, in different places for different poses).
 //
 // Two cases are left open by the surface itself: equal principal moments (a surface of

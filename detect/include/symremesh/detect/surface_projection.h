@@ -4,8 +4,8 @@
 // by the sample spacing, and point-to-tangent-plane distances by the curvature between samples),
 // and it depends on where the samples fell. The query starts from a face near the point (the face
 // of its nearest sample) and walks to a neighbouring face while that is strictly nearer: about
-// two steps and twenty triangle tests, several times cheaper than an AABB tree here (measured on
-// the bunny: CGAL's tree took 0.08 s to build and 4 µs per query). The walk finds the closest
+// two steps and twenty triangle tests, several times cheaper than an AABB tree here (CGAL's tree
+// takes 0.08 s to build on the bunny and 4 µs a query). The walk finds the closest
 // point of the surface around the start, which is the closest point overall whenever the start
 // lies within the reach of the point's nearest surface sheet.
 #pragma once

@@ -4,11 +4,11 @@
 //
 // The points depend on the surface alone, not on how it is posed or listed: a rigid motion or a
 // uniform scaling of the mesh moves them with it, and another order of the faces or vertices,
-// another starting corner or the reverse orientation of a face gives the same set (issue 32: the
-// repair orders faces along a Morton curve of their pose, and with face-indexed random streams
-// the stationary point of a partial symmetry moved by up to 0.9° from one draw to the next on
-// fandisk). Construction: face f gets floor(e_f) points plus one with probability frac(e_f),
-// e_f = count A_f / A, at uniform barycentric positions, from a random stream seeded by a hash of
+// another starting corner or the reverse orientation of a face gives the same set (the repair
+// orders faces along a Morton curve of their pose, so face-indexed random streams would move the
+// refined plane of a partial symmetry from one pose to the next). Construction: face f gets
+// floor(e_f) points plus one with probability frac(e_f), e_f = count A_f / A, at uniform
+// barycentric positions, from a random stream seeded by a hash of
 // the seed and of the face's rigid invariants (its sorted squared edge lengths and the squared
 // distance of its centroid from the surface's area centroid, both over the total area, rounded to
 // 20 bits of mantissa). The barycentric weights go to the corners in the order of their own

@@ -1,5 +1,5 @@
 // The symmetry error of a plane on the surface, and the exact-aware measure that ranks the
-// planes (issue 32). The query points are reflected and measured against the mesh itself
+// planes. The query points are reflected and measured against the mesh itself
 // (surface_projection.h), so an exact symmetry measures ~1e-12 of the diagonal where the nearest
 // sample or its tangent plane would measure the sample spacing or the curvature between samples.
 //
@@ -14,9 +14,7 @@
 // d_i changes when the plane moves along N: a point whose surface is perpendicular to the plane
 // reflects onto its own tangent plane for every nearby plane and certifies none of them, and
 // without the weight the interior of any flat face would count as an exact symmetry of every
-// plane perpendicular to it (measured on fandisk, whose planes all cross its large flat faces:
-// unweighted, 65 % of its top plane's supported points graded exact (strength 0.16); weighted,
-// its strength is 0.012).
+// plane perpendicular to it.
 #pragma once
 
 #include "symremesh/core/plane.h"

@@ -19,8 +19,8 @@ enum class MeshFormat { kObj, kPly, kOff, kStl, kGltf };
 
 // The lengths symremesh computes with: areas squared (a length to the fourth power) summed over
 // millions of faces neither overflow nor underflow. Readers refuse coordinates beyond
-// kMaxCoordinate; the repair refuses a mesh whose bounding-box diagonal is below kMinExtent.
-// (Fine from 1e-75 to 1e75 on suzanne; 1e100 overflowed in remesh, 1e-100 underflowed in repair.)
+// kMaxCoordinate; the repair refuses a mesh whose bounding-box diagonal is below kMinExtent
+// (scales from 1e-75 to 1e75 work; 1e100 overflows in remesh, 1e-100 underflows in repair).
 inline constexpr double kMaxCoordinate = 1e60;
 inline constexpr double kMinExtent = 1e-60;
 

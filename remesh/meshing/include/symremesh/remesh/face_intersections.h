@@ -6,8 +6,8 @@
 //
 // The broad phase is CGAL's box intersection on the triangles' boxes, without PMP's half-edge mesh
 // (connectivity comes from the shared vertex indices, so the mesh must be a 2-manifold where two
-// triangles share two vertices). IncrementalIntersections re-tests only what moved: used to vet
-// the vertex fit's steps, whose retries move a few groups of points.
+// triangles share two vertices). IncrementalIntersections re-tests only what moved: it vets the
+// vertex fit's steps, whose retries move a few groups of points.
 #pragma once
 
 #include "symremesh/core/types.h"

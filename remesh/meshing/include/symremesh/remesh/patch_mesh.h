@@ -63,16 +63,14 @@ std::vector<int> mirrorVertices(const std::vector<Vec3>& positions, const Plane&
 
 // Relative tolerance (of the diagonal) under which a reflected vertex is taken to be a vertex (its
 // mirror partner, made exact by buildPatchMesh): a detected plane lies within about 1e-6 of the
-// diagonal of an exact one, and exactly mirrored meshes pair within 1e-5 (spot) ... 1e-4 (face.obj).
+// diagonal of an exact one, and exactly mirrored meshes pair within 1e-5 ... 1e-4.
 constexpr double kMirrorVertexTolerance = 1e-4;
 
 // Relative tolerance (of the diagonal) under which two mirror patches are taken as mirror images,
 // the input symmetric there: the plane of one (through its area centroid) passes this close to the
-// other's reflected centroid. 50 proxies, median (largest) offset of the mirror patch pairs: the
-// mask 2.1e-5 (1.3e-4), suzanne 3.0e-6 (1.5e-5), spot 2.6e-6 (2.4e-4), homer 1.9e-4 (2.2e-3),
-// planted halves tessellated differently at 5,120 faces up to ~1e-3; the halves that differ:
-// Igea 1.9e-3 (1.4e-2), cheburashka 1.3e-3 (1.1e-2), Nefertiti at 200 1.3e-3, Max Planck at 600
-// 1.8e-3.
+// other's reflected centroid. The median offset of mirror patch pairs is ~1e-5 on symmetric
+// inputs, up to ~1e-3 on halves tessellated differently and 1.3e-3 ... 1.9e-3 on scans whose halves
+// differ.
 constexpr double kMirroredPatchOffset = 1e-3;
 
 // How far two mirror patches are from being mirror images in `plane`: the distance of the twin's

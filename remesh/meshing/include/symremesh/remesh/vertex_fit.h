@@ -28,9 +28,8 @@ struct VertexFitOptions {
   int iterations = 3;        // Gauss-Newton steps; 0 = no fit
   double damping = 0.01;     // weight of the pull back to the starting positions, relative to the
                              // mean diagonal of the data term per vertex (keeps the tangential
-                             // drift that point-to-plane residuals leave free in check). Table 1
-                             // meshes, 3 steps, RMSD: 0.05 -> 0.01 lowers it 1 ... 6 % (Max
-                             // Planck 6.48e-4 -> 6.06e-4); 0.003 is mixed (bunny +2 %)
+                             // drift that point-to-plane residuals leave free in check; 0.01
+                             // fits closer than 0.05, smaller values are no better overall)
   double mirrorTolerance = 1e-9;  // vertices within this x the diagonal of another's reflection
                                   // (or their own) are kept mirrored; 0 = none is
   int maxHalvings = 6;       // per step and group: halvings of a move that breaks the output
@@ -59,8 +58,8 @@ struct VertexFitReport {
 using BrokenVertices = std::function<std::vector<int>(const std::vector<Vec3>& positions)>;
 
 // The input surface prepared for a fit: a copy of it, its AABB tree, its area-weighted vertex
-// normals and its samples. On a large input this costs about one fit step (Igea, 268K faces:
-// 0.17 s), so the meshing builds it on a thread of its own while it triangulates.
+// normals and its samples. On a large input this costs about one fit step, so the meshing builds
+// it on a thread of its own while it triangulates.
 class VertexFitTarget {
  public:
   explicit VertexFitTarget(IndexedMesh surface);

@@ -1,17 +1,16 @@
 // Moves a surface part of the way towards its own mirror image before it is remeshed.
 // Not in the paper. A scan whose halves differ by more than the approximation error at the asked
-// proxy count (Igea at 50 proxies: halves 7.5e-3 of the diagonal apart, output RMSD 3.3e-3) gets
-// a remesh whose mirrored proxies cannot make it symmetric: each side follows its own half. The
-// blend moves every vertex x by amount / 2 of the way to the reflection of the surface point y
-// nearest to x's reflection, (R(y) − x) · amount / 2: amount = 1 puts each vertex midway between
-// its side and the other's image, the least squares symmetric surface near the input; a smaller
-// amount trades part of the asymmetry for distance to the input. Only the first plane counts. A
-// vertex whose reflection lies farther than `cutoff` from the surface has no partner (a partial
-// symmetry, or no symmetry there) and stays; between half the cutoff and the cutoff its move fades
-// out linearly. Where a move degenerates a face, turns it by more than 60 degrees, flattens it to a
-// tenth of its height over its longest edge or makes it intersect a face it did not before, the
-// moves around that face are smoothed, and if that does not mend it, halved (up to 6 times), then
-// withheld.
+// proxy count gets a remesh whose mirrored proxies cannot make it symmetric: each side follows its
+// own half. The blend moves every vertex x by amount / 2 of the way to the reflection of the
+// surface point y nearest to x's reflection, (R(y) − x) · amount / 2: amount = 1 puts each vertex
+// midway between its side and the other's image, the least squares symmetric surface near the
+// input; a smaller amount trades part of the asymmetry for distance to the input. Only the first
+// plane counts. A vertex whose reflection lies farther than `cutoff` from the surface has no
+// partner (a partial symmetry, or no symmetry there) and stays; between half the cutoff and the
+// cutoff its move fades out linearly. Where a move degenerates a face, turns it by more than 60
+// degrees, flattens it to a tenth of its height over its longest edge or makes it intersect a face
+// it did not before, the moves around that face are smoothed, and if that does not mend it, halved
+// (up to 6 times), then withheld.
 #pragma once
 
 #include "symremesh/core/plane.h"
@@ -23,8 +22,7 @@ namespace symremesh {
 
 struct MirrorBlendOptions {
   double amount = 0.0;    // in [0, 1]: the fraction of the way to the midway symmetric surface;
-                          // 0 = off (Igea at 50 proxies, seeds 0 ... 2: 0.6 takes the output's
-                          // symmetry error 6.9e-3 -> 3.4e-3 at RMSD 3.3e-3 -> 3.7e-3)
+                          // 0 = off (more lowers the symmetry error, and raises the RMSD)
   double cutoff = 0.1;    // x the bounding-box diagonal: a vertex whose reflection lies farther
                           // from the surface stays (moves fade out from half of it)
   double exact = 0.0;     // x the diagonal: a vertex whose reflection lies within this of the

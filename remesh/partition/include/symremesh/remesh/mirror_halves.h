@@ -26,9 +26,7 @@ struct MirrorHalvesOptions {
   double coverage = 0.995;
   // A plane is used only when the components that qualify cover at least this fraction of the
   // surface area: the mesh is then a mirror image of itself, and the output can be. Mirroring a
-  // few small parts of an asymmetric soup moves its output about without making it symmetric
-  // (21 ShapeNet soups with qualifying parts, 3 seeds at 50 proxies: those below half their area
-  // came out with RMSD 0.74 … 1.42× and symmetry errors 0.6 … 1.9× the unmirrored ones).
+  // few small parts of an asymmetric soup moves its output about without making it symmetric.
   double minArea = 0.5;
 
   void validate() const;  // throws UsageError

@@ -37,10 +37,9 @@ MirrorMaps computeMirrorMaps(const SurfaceMesh& mesh, const FaceGeometry& faces,
 
 // Whether face g is face f's mirror image in `plane` where the input is symmetric at the face: g's
 // reflected centroid lies on f's plane within kMirrorImageOffset of the diagonal and g's reflected
-// unit normal is within kMirrorImageNormalDeviation (squared distance, about 6 degrees) of f's.
-// 97 ... 100 % of the faces of exactly mirrored meshes (face.obj, spot, the teapot, suzanne) pass;
-// 2.7 ... 3.7 % of the scans whose halves differ (Igea, Nefertiti, Max Planck), homer 11 %, the
-// cow 80 %.
+// unit normal is within kMirrorImageNormalDeviation (squared distance, about 6 degrees) of f's:
+// nearly every face of an exactly mirrored mesh passes, a few percent of those of a scan
+// whose halves differ.
 constexpr double kMirrorImageOffset = 1e-4;
 constexpr double kMirrorImageNormalDeviation = 0.01;
 bool isMirrorImage(const Plane& plane, const Vec3& centroidF, const Vec3& normalF,

@@ -16,15 +16,13 @@ struct SplitOptions {
   // Vertices closer to a plane than this x their shortest edge move onto it (and are marked on
   // it), unless that would turn one of their faces over; 0 = never. Without it a column of
   // vertices a hair off the plane (a scanned midline) leaves a strip of slivers on one side that
-  // has no mirror image on the other, and every patch corner on it goes unpaired (face.obj, 50
-  // proxies: 39 of 194 anchors unpaired, 2 of 173 with it).
+  // has no mirror image on the other, and every patch corner on it goes unpaired.
   double snapFraction = 0.05;
   // A vertex whose reflection in another plane lies within this x the diagonal of a vertex (its
   // mirror partner there, itself when it lies on that plane) moves only if it and its partner
   // stay mirror images within it after the snap, both moving as their planes say. Without it a
-  // weak plane's snap moved two vertices of ShapeNet 4bd1e17e by 4.8e-4 of the diagonal, its
-  // components no longer mirrored in the top plane within the 1e-4 of MirrorHalvesOptions, and
-  // its output's symmetry error went 7.7e-17 -> 5.8e-3 (100 proxies). 0 = no such check.
+  // weak plane's snap can move vertices by more than the tolerance of MirrorHalvesOptions and
+  // break the exact mirror image in the top plane. 0 = no such check.
   double partnerTolerance = 1e-4;
 
   void validate() const;  // throws UsageError
