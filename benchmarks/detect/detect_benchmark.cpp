@@ -1,4 +1,4 @@
-// detect_benchmark: measures the detect stage against the targets of issues 3 and 32 (docs/detect.md).
+// detect_benchmark: measures the detect stage against its targets (docs/detect.md).
 //   detect_benchmark [--mesh FILE] [--grids 32,64,128,256] [--repeats R] [--seeds S] [--threads T]
 //                    [--sections timing,sweep,accuracy,real,motions,planted,shapenet]
 //                    [--motions M] [--only NAME]
@@ -7,10 +7,10 @@
 // sweep     grid 32 ... 256 on exactly symmetric procedural meshes: time and accuracy of the top plane
 // accuracy  the procedural targets (exact, 0.2 % noise, differently tessellated halves, two parts)
 // real      the shared real meshes: top planes under a random rigid motion of the input
-// motions   issue 32: the shared meshes with a symmetry, repaired like the CLI, in M random poses
+// motions   the shared meshes with a symmetry, repaired like the CLI, in M random poses
 //           (scale 1.5) at each of --grids (96,128,160 in docs/detect.md): worst angle and offset
 //           of the top plane against the moved top plane of the file's pose, median detection time
-// planted   issue 32: each shared mesh made exactly symmetric about a plane perpendicular to its
+// planted   each shared mesh made exactly symmetric about a plane perpendicular to its
 //           natural top plane: the planted plane must rank first
 // shapenet  every ShapeNet soup: no crash, number of planes, time
 #include "symremesh/core/parallel.h"
@@ -236,7 +236,7 @@ void realSection(const std::string& dir) {
 // along a Morton curve of the pose, so the surface samples differ from pose to pose).
 IndexedMesh repairedIndexed(const IndexedMesh& soup) { return toIndexedMesh(repairMesh(soup).mesh); }
 
-// The motion sweep of issue 32: on every shared mesh with a symmetry, the top plane of the
+// The motion sweep: on every shared mesh with a symmetry, the top plane of the
 // repaired mesh in `motions` random poses (rotation, translation, scale 1.5) against the image of
 // the top plane in the file's own pose, at every grid; worst angle and offset over poses x grids.
 void motionsSection(const std::string& dir, const std::vector<int>& grids, int motions,
@@ -313,7 +313,7 @@ void motionsSection(const std::string& dir, const std::vector<int>& grids, int m
               100 * maxOf(allOffsets));
 }
 
-// Issue 32's first measurement on the shared meshes: each made exactly mirror-symmetric about a
+// Planted planes on the shared meshes: each made exactly mirror-symmetric about a
 // planted plane Q (the faces on one side of Q through the area centroid, and their mirror images:
 // symmetry error ~1e-16) perpendicular to its own top plane P, which it keeps as a weaker,
 // approximate symmetry. Q must come first.

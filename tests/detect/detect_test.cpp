@@ -219,9 +219,9 @@ TEST(Detect, RejectsBadInputAndOptions) {
   EXPECT_THROW(o.validate(), UsageError);
 }
 
-// Issue 32, order: a shape exactly symmetric about one plane but for a bump (support 0.95) and
-// symmetric about another up to 1.5e-4 of the diagonal everywhere (support 1, a higher score):
-// ranked by score or selected by support the approximate plane came first; ranked by strength
+// Order: a shape exactly symmetric about one plane but for a bump (support 0.95) and symmetric
+// about another up to 1.5e-4 of the diagonal everywhere (support 1, a higher score): ranked by
+// score or selected by support the approximate plane would come first; ranked by strength
 // the exact one does, in any pose and face order, and it is the one kept when only one is asked for.
 TEST(Detect, ExactPlaneOutranksAStrongApproximateOne) {
   const IndexedMesh shape = exactAndNearShape(2.4e-3, 5);
@@ -253,7 +253,7 @@ TEST(Detect, ExactPlaneOutranksAStrongApproximateOne) {
   }
 }
 
-// Issue 32, pose: the top plane of an approximately symmetric shape (0.2 % normal noise) follows
+// Pose: the top plane of an approximately symmetric shape (0.2 % normal noise) follows
 // a rigid motion with scaling, its faces listed in another order, within 0.1° and 0.1 % of the
 // diagonal, at grids 96, 128 and 160 (another motion at each).
 TEST(Detect, TopPlaneMovesWithTheMeshAtEveryGrid) {

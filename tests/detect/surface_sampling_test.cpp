@@ -47,7 +47,7 @@ TEST(SurfaceSampling, DeterministicForASeed) {
 
 // The samples depend on the surface alone: a rigid motion with scaling, another order of the
 // faces and vertices, another starting corner of each face and reversed faces give the moved
-// samples (issue 32: the refinement's objective is then the same function in every pose).
+// samples (so the refinement's objective is the same function in every pose).
 TEST(SurfaceSampling, SamplesMoveWithTheSurfaceWhateverItsOrder) {
   const IndexedMesh mesh = test::mirrorTessellated(test::MirrorSymmetricShape(4), 4);
   const SurfaceSamples a = sampleSurface(mesh, 8000, 7);

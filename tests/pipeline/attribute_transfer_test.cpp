@@ -151,7 +151,7 @@ TEST(AttributeTransfer, AttributesFollowTheWeld) {
 
 // The error at an output vertex is mostly its distance from the input surface along the colour's
 // gradient (the colour is a function of 3-D position, the transfer reads it on the surface): at a
-// budget of 1,000 faces it stays within 1 % (0.66 % measured); at 400 faces it reached 1.1 %.
+// budget of 1,000 faces it stays within 1 % (at 400 faces it does not).
 TEST(AttributeTransfer, ThroughThePipelineAColourFunctionComesOutWithinOnePercent) {
   const std::string dir = test::makeTempDir("attributes");
   const IndexedMesh input = test::symmetricBlob(4);  // 5,120 faces, to 1,000

@@ -320,9 +320,8 @@ TEST_F(Cli, SharedMeshesLandOnTheirBudgetsValidly) {
 
 // Meshes that are mirror images of themselves within 1e-4 (mirrored before the partition) come
 // out exact mirror images with every plane `run` detects, not only their top one: a weaker
-// plane's snap must not move a vertex off its mirror image (4bd1e17e: 5.8e-3 before), and the
-// mirrored mesh must not be cut at a plane oblique to the mirror plane (suzanne and the teapot
-// at 30 proxies: 1.1e-3 and 1.5e-3 before).
+// plane's snap must not move a vertex off its mirror image, and the mirrored mesh must not be cut
+// at a plane oblique to the mirror plane.
 TEST_F(Cli, MirroredMeshesStayExactMirrorImagesWithEveryDetectedPlane) {
   if (std::getenv("SYMREMESH_SANITIZE")) GTEST_SKIP() << "slow under the sanitizers";
   const std::pair<const char*, int> cases[] = {
@@ -544,7 +543,7 @@ TEST_F(Cli, TheOrderOfTheInputFileDoesNotChangeTheOutput) {
   EXPECT_EQ(std::count(first.begin(), first.end(), ' '), 6) << first;
 }
 
-// Issue #33: headers that declare billions of elements. Both ran out of memory (exit 1).
+// Headers that declare billions of elements: refused as invalid input before any allocation.
 TEST_F(Cli, HeadersDeclaringBillionsOfElementsExitWith3) {
   std::string ply =
       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
@@ -584,7 +583,7 @@ void writeBinaryPly(const std::string& file, const std::vector<std::array<float,
   }
 }
 
-// The hostile meshes of issue #33, item 4, with `faces` faces (binary PLY files in `dir`).
+// The valid but hostile meshes, with `faces` faces (binary PLY files in `dir`).
 struct HostileMeshes {
   std::string degenerate;  // every face a sliver on a line
   std::string withTetra;   // the same and a tetrahedron
@@ -642,7 +641,7 @@ std::string addressSpaceLimit(std::size_t faces) {
 
 }  // namespace
 
-// Issue #33, item 4: valid but hostile meshes end with a clear message or a valid result within
+// Valid but hostile meshes end with a clear message or a valid result within
 // a fixed limit of address space. SYMREMESH_HOSTILE_FACES=10000000 gives the figures of
 // docs/fuzzing.md.
 TEST_F(Cli, HostileMeshesEndWithAMessageOrAResultWithinBoundedMemory) {

@@ -171,7 +171,7 @@ TEST_F(MeshIo, BadInputsGiveOneLineErrorsNamingTheFile) {
   std::ifstream in(path("full.ply"), std::ios::binary);
   std::string full((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   writeText(path("trunc.ply"), full.substr(0, full.size() - 37));
-  // Short of whole records: the header's count is checked against the bytes first (issue #33).
+  // Short of whole records: the header's count is checked against the bytes first.
   EXPECT_NE(expectInputError(path("trunc.ply")).find("header declares 80 faces but the file holds at most 77"),
             std::string::npos);
   writeText(path("trunc-list.ply"),
@@ -237,8 +237,8 @@ TEST_F(MeshIo, ReadsFromMemoryAsFromAFile) {
   EXPECT_NE(inputErrorOf("", MeshFormat::kObj).find("mem: empty file"), std::string::npos);
 }
 
-// The reports of issue #33: a 250-byte PLY declaring four billion vertices and faces, a 30-byte
-// OFF declaring three billion vertices. Both used to allocate first and run out of memory.
+// A 250-byte PLY declaring four billion vertices and faces, a 30-byte OFF declaring three billion
+// vertices: refused before anything is allocated, not by running out of memory.
 TEST_F(MeshIo, HeaderCountsAreCheckedAgainstTheFileBeforeAnyAllocation) {
   std::string ply =
       "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
@@ -339,7 +339,7 @@ TEST_F(MeshIo, OutOfRangeValuesAreInputErrors) {
 }
 
 // Every input a fuzz target ever broke a promise on (tests/fuzz/regressions/FORMAT/,
-// docs/fuzzing.md) keeps it now: a valid mesh or a one-line InputError, within 1 s.
+// docs/fuzzing.md) keeps it: a valid mesh or a one-line InputError, within 1 s.
 TEST_F(MeshIo, FuzzRegressionInputsKeepTheReadersPromises) {
   const std::pair<const char*, MeshFormat> formats[] = {{"obj", MeshFormat::kObj},
                                                         {"ply", MeshFormat::kPly},
@@ -363,7 +363,7 @@ TEST_F(MeshIo, FuzzRegressionInputsKeepTheReadersPromises) {
   EXPECT_GT(inputs, 0u);
 }
 
-// Finite coordinates too large to compute areas with (issue #33: 1e300) are refused by every
+// Finite coordinates too large to compute areas with (1e300) are refused by every
 // reader, so that evaluate and render refuse them too.
 TEST_F(MeshIo, CoordinatesBeyondTheLimitAreInputErrors) {
   EXPECT_EQ(inputErrorOf("v 0 0 0\nv 1e300 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::kObj),

@@ -97,7 +97,7 @@ TEST(PlanesFile, ParsesTextInMemoryAsFromAFile) {
 }
 
 // Finite numbers whose norm or quotient is not: an error naming the file and the plane (the
-// plane's own check used to throw a message without either).
+// plane's own check alone would give a message without either).
 TEST(PlanesFile, NormalsAndOffsetsThatOverflowAreInputErrors) {
   auto messageOf = [](const std::string& text) {
     try {

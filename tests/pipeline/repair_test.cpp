@@ -220,7 +220,7 @@ TEST(Repair, TheOrderOfTheFileDoesNotChangeTheRepairedMesh) {
   }
 }
 
-// Issue #33: a vertex shared by a million faces. CGAL's build walks around the vertex for every
+// A vertex shared by a million faces. CGAL's build walks around the vertex for every
 // face added (100 s for 100,000 faces); above a valence of 1024 the repair builds the mesh in
 // linear time, into the same mesh.
 namespace {

@@ -226,9 +226,9 @@ TEST(Chords, EveryBoundaryLoopOfAPatchHasThreePoints) {
 // Two squares, mirror images across x = 0: one a single patch, whose border is a cycle without
 // anchors, the other cut into two patches, whose border chords are traced from their junctions
 // first. The anchor the cycle gets has its mirror image on the other square's border, inside one
-// of those chords: that chord splits there, and no anchor lies inside a chord. Before, the dual's
-// border went through the anchor while the check expected the chord's ends joined (ShapeNet
-// 5870d0ad at 50 proxies, seed 0, fell back to the input).
+// of those chords: that chord splits there, and no anchor lies inside a chord (else the dual's
+// border would pass through the anchor where the check expects the chord's ends joined, and the
+// meshing would fall back to the input).
 TEST(Chords, AMirrorAnchorAddedToACycleSplitsTheChordItLiesOn) {
   IndexedMesh right = gridPatch(6);
   for (Vec3& p : right.positions) p.x() += 1.0;

@@ -253,8 +253,7 @@ TEST(RemeshSurface, SymmetricBlobGivesValidSymmetricOutput) {
 }
 
 // A real head, symmetric only approximately: the patches of a symmetric proxy keep their own
-// offsets, so symmetric mode is about as close to the input as plain mode (before patch planes
-// went through their own centroids, the decimated Max Planck at 600 proxies had twice the RMSD).
+// offsets, so symmetric mode is about as close to the input as plain mode.
 TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "max-planck-decimated.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
@@ -277,8 +276,7 @@ TEST(RemeshSurface, SymmetricModeIsAsAccurateAsPlainOnARealMesh) {
 // The target on planted inputs, through the real VSA partition at 50 proxies: exactly
 // mirror-symmetric inputs with their plane (moved rigidly) give an output whose symmetry error is
 // at most 1e-4 of the diagonal, and whose faces are all mirror images of each other to 1e-6; with
-// the halves tessellated differently too, once corresponding anchor clusters merge (seeds 1 ... 60
-// at 20,480 faces: all exact, against 1 of 24 exact and 10 of 24 within 1e-4 without the merge).
+// the halves tessellated differently too, since corresponding anchor clusters merge.
 // Under the sanitizers (5,120 faces, 5 iterations) the coarser halves' junctions lie farther
 // apart and seed 2 keeps 4 anchors unpaired: 8.2e-5 there (seed 1 exact).
 TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
@@ -307,9 +305,8 @@ TEST(RemeshSurface, PlantedMirrorInputsGiveSymmetricOutputs) {
 // A box whose flat faces are triangulated along one diagonal on the x > 0 side and along the
 // other on the x < 0 side (a CAD model tessellated after modelling): the same surface on both
 // sides, but no quad's triangles have mirror images. Mirroring one side onto the other first (the
-// default) makes every face pair. Without it (seeds 1 ... 6 at 4, 6 and 10 quads per unit) the
-// twins and clusters made 17 of 18 outputs exact anyway, but seed 2 at 6 per unit gave 1.1e-4 of
-// the diagonal with 81 % of the faces mirrored; with it all 18 are exact.
+// default) makes every face pair, so every output is exact; the twins and clusters alone leave
+// some outputs off.
 TEST(RemeshSurface, BoxWithSidesTriangulatedApartComesOutAnExactMirrorImage) {
   for (std::uint64_t seed : {1u, 2u}) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
@@ -346,8 +343,8 @@ TEST(RemeshSurface, SeamAHairOffThePlaneStaysExactlySymmetric) {
 }
 
 // The bunny at 30 proxies with its (partial) left-right plane: its ears are not mirror images,
-// and one ear's patch used to be capped at its base (Hausdorff distance 21 % of the diagonal).
-// The lost-feature check puts a point at the vertex farthest from the output instead.
+// and one ear's patch capped at its base would be 21 % of the diagonal off; the lost-feature check
+// puts a point at the vertex farthest from the output instead.
 TEST(RemeshSurface, NoFeatureIsLostOnTheBunny) {
   if (underSanitizer()) GTEST_SKIP() << "slow under the sanitizers";
   SYMREMESH_REQUIRE_SHARED_MESH(path, "stanford-bunny.obj");
@@ -415,10 +412,9 @@ TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
 
 // face.obj's halves share most vertex positions but not their triangles: only about 78 % of its
 // faces have a twin. With the plane given (support computed from the mesh, as `remesh --planes`
-// does) a seed without a twin left its proxy's mirror patch to a seed of its own elsewhere, and
-// the proxy kept two patches that were not mirror images: these seeds gave 1.5e-4 and 2.4e-4 of
-// the diagonal, with 2 and 4 anchors unpaired. The smaller patch now restarts at the mirror face
-// of the larger one's seed.
+// does) a seed without a twin can leave its proxy's mirror patch to a seed of its own elsewhere,
+// and the proxy keep two patches that are not mirror images; the smaller patch restarts at the
+// mirror face of the larger one's seed, so these seeds come out exact.
 TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "face.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
@@ -429,9 +425,9 @@ TEST(RemeshSurface, FaceScanWithItsPlaneGivenIsAnExactMirrorImage) {
 }
 
 // A ShapeNet soup (one component once repaired) that is its own mirror image within 5.4e-6 of
-// the diagonal but triangulated differently on the two sides: only 71 % of its faces have a twin
-// and, meshed as it is, 63 of 99 anchors paired and the symmetry error was 1.5e-3 of the diagonal
-// (seed 0). Its finer side mirrored onto the other, every face pairs: exact.
+// the diagonal but triangulated differently on the two sides: only 71 % of its faces have a twin,
+// so meshed as it is many anchors go unpaired. Its finer side mirrored onto the other, every face
+// pairs: exact.
 TEST(RemeshSurface, SoupTriangulatedApartOnItsTwoSidesComesOutAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "shapenet/cadd6125bf30f513e10a48f2bbb9bef4.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
@@ -451,9 +447,8 @@ TEST(RemeshSurface, SoupTriangulatedApartOnItsTwoSidesComesOutAnExactMirrorImage
 // A ShapeNet soup, a thin curved slab of 5 components, mirrored before the partition: at 50
 // proxies one proxy's mirror pair of strips bends round its rim, and the strips' planes lie 0.15
 // of the diagonal from the junction where they meet the border. Projected onto them in full, that
-// anchor left the surface: RMSD 2.2e-3 (seed 1) and 4.8e-3 (seed 2), Hausdorff 5 % of the
-// diagonal, against 5e-4 ... 6e-4 meshed without the mirroring. Limited to maxProjection: 7.8e-4
-// and 7.3e-4 (Hausdorff 1.1e-2 and 1.7e-2), exact mirror images still.
+// anchor would leave the surface (Hausdorff 5 % of the diagonal); limited to maxProjection the
+// output stays within 1e-3 RMSD and 2 % Hausdorff, an exact mirror image still.
 TEST(RemeshSurface, JunctionsOfACurvedStripStayOnTheSurface) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "shapenet/afa806973174e442ac4f72bf08dc79a6.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
@@ -473,10 +468,9 @@ TEST(RemeshSurface, JunctionsOfACurvedStripStayOnTheSurface) {
 }
 
 // face.obj at 2 proxies with its 3 detected planes: each proxy has 4 patches, and a defect at a
-// border that the local points do not mend sent a patch of ~16,000 vertices to all of them
-// (32,424 output faces from 51,712). The fallback now grows by 32 x 4^j points per round: 1,668.
-// With the projections limited to 2 % of the diagonal, a patch needed all its vertices again
-// (32,496 faces): the meshing then runs once more unlimited (1,668).
+// border that the local points do not mend must not send a patch to all of its vertices: the
+// fallback grows by 32 x 4^j points per round, and where the projections limited to 2 % of the
+// diagonal still need all of them the meshing runs once more unlimited.
 TEST(RemeshSurface, AFewProxiesOverSeveralPlanesStaySimplified) {
   if (underSanitizer())
     GTEST_SKIP() << "face.obj's detection and repair are slow under the sanitizers";

@@ -149,7 +149,7 @@ TEST(VertexFit, TheSymmetryTermTradesDistanceForSymmetry) {
   EXPECT_GT(b.steps, 0);
   const double plainSymmetry = symmetryError(plain, kPlaneX, 20000, 1);
   const double symmetricSymmetry = symmetryError(symmetric, kPlaneX, 20000, 1);
-  // Measured: symmetry error 3.5e-3 -> 1.4e-3, RMSD 8.8e-4 -> 1.4e-3 (the start: 5.0e-3).
+  // The symmetry term trades some distance to the input for less than half the asymmetry.
   EXPECT_GT(b.symmetryBefore, 0.0);
   EXPECT_GT(b.symmetryAfter, 0.0);
   EXPECT_LT(symmetricSymmetry, 0.5 * plainSymmetry);

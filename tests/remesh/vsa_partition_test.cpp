@@ -155,8 +155,7 @@ TEST(VsaPartition, MoreProxiesThanFacesAreClampedWithAWarning) {
 
 TEST(VsaPartition, SymmetricProxiesAsManyAsTheFacesAllowWithAWarning) {
   // A symmetric proxy holds a face on each side of the plane, so the sphere with its plane
-  // supports about half as many proxies as it has faces: seeding stops there with a warning
-  // (it used to throw).
+  // supports about half as many proxies as it has faces: seeding stops there with a warning.
   const SurfaceMesh mesh = toSurfaceMesh(test::icosphere(1));
   const std::vector<SymmetryPlane> plane{userPlane(Plane(Vec3::UnitX(), 0.0))};
   const int faces = static_cast<int>(mesh.number_of_faces());
@@ -204,9 +203,7 @@ TEST(VsaPartition, SymmetricBlobUnderARigidMotion) {
 
 // Mirror pairs of tetrahedra: a proxy seeded in one is a symmetric proxy whose twin seed takes
 // the mirror face, and when that face is the seed of the proxy of the mirror component, that
-// proxy used to be left without faces, hence without a seed, for good (6 of 8 seeds kept 1 … 3
-// proxies empty, at 12 and at 16 proxies; ShapeNet df67f38c at 12 proxies 2). It restarts in the
-// worst region instead.
+// proxy is left without faces, hence without a seed: it restarts in the worst region.
 TEST(VsaPartition, NoProxyStaysEmptyWhereTwinSeedsTakeSeedFaces) {
   IndexedMesh tets;
   const std::array<Vec3, 4> corners{Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1),
