@@ -8,12 +8,13 @@
 // over the query order: identical for any thread count.
 #include "symremesh/detect/plane_refinement.h"
 
-#include "symremesh/core/errors.h"
+#include "plane_step.h"
 
-#include <Eigen/Cholesky>
+#include "symremesh/core/errors.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace symremesh {
 namespace {
@@ -111,41 +112,15 @@ RefinedPlane refinePlane(const Plane& initial, const SurfaceSamples& queries,
     }
     if (!(weightSum > 0.0)) break;
 
-    // Phase 3: one Gauss-Newton step of the point-to-plane energy
-    //   E(n, rho) = sum_i w_i (nq_i . (gamma(p_i) - q_i))^2,
-    // with n = normalise(n0 + alpha a + beta b) (a, b span the tangent plane of n0) and rho = rho0 +
-    // eps, points relative to `origin` for conditioning. d gamma(p) / d(alpha) = -2((a.p) n0 +
-    // (n0.p - rho0) a), likewise for b, and d gamma / d eps = 2 n0. (The closed form of REFERENCE.md
-    // is the point-to-point optimum; it converges only linearly, ~0.95 per round on
-    // rounded shapes, because a rotation error of the plane moves the mirror points mostly
-    // tangentially; this step converges in a few rounds.)
-    const Vec3 n0 = plane.normal();
-    const double rho0 = plane.offset() - n0.dot(origin);
-    Eigen::Index axis = 0;
-    n0.cwiseAbs().minCoeff(&axis);
-    const Vec3 a = n0.cross(Vec3::Unit(axis)).normalized();
-    const Vec3 b = n0.cross(a);
-    Mat3 normalMatrix = Mat3::Zero();
-    Vec3 rhs = Vec3::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (weight[i] == 0.0) continue;
-      const Vec3 p = queries.points[i] - origin;
-      const Vec3& nq = targetNormals[match[i]];
-      const Vec3 q = index.point(match[i]) - origin;
-      const double side = n0.dot(p) - rho0;
-      const Vec3 mirrored = p - 2.0 * side * n0;
-      const double r = nq.dot(mirrored - q);
-      const double nqn = nq.dot(n0);
-      const Vec3 jac(-2.0 * (a.dot(p) * nqn + side * nq.dot(a)),
-                     -2.0 * (b.dot(p) * nqn + side * nq.dot(b)), 2.0 * nqn);
-      normalMatrix += weight[i] * jac * jac.transpose();
-      rhs -= weight[i] * r * jac;
-    }
-    normalMatrix.diagonal().array() += 1e-12 * normalMatrix.trace() + 1e-300;
-    const Vec3 step = normalMatrix.ldlt().solve(rhs);
-    if (!step.allFinite()) break;
-    const Vec3 normal = (n0 + step[0] * a + step[1] * b).normalized();
-    const Plane next(normal, rho0 + step[2] + normal.dot(origin));
+    // Phase 3: one Gauss-Newton step of the point-to-plane energy (plane_step.h).
+    const std::optional<PlaneStep> taken = gaussNewtonPlaneStep(
+        plane, origin, queries.points, weight,
+        [&](std::size_t i) -> const Vec3& { return targetNormals[match[i]]; },
+        [&](std::size_t i) -> const Vec3& { return index.point(match[i]); });
+    if (!taken) break;
+    const Plane next = taken->next;
+    const double rho0 = taken->rho0;
+    const Vec3 step = taken->step;
 
     // Phase 4: convergence and the bound schedule.
     const double turned = next.angleTo(plane);

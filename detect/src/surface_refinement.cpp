@@ -1,16 +1,17 @@
 // ISP against the surface towards exactness (surface_refinement.h). Each round: (1) Tukey weights
 // of the landed distances with the level's bound, zero for disagreeing normals; (2) one
-// Gauss-Newton step of the point-to-plane energy at the closest points (the derivatives are those
-// of plane_refinement.cpp); (3) the landings walked to the new plane, its strength measured, the
+// Gauss-Newton step of the point-to-plane energy at the closest points (plane_step.h, as in
+// plane_refinement.cpp); (3) the landings walked to the new plane, its strength measured, the
 // strongest plane so far kept. Sums run serially in query order: identical for any thread count.
 #include "symremesh/detect/surface_refinement.h"
 
-#include "symremesh/core/errors.h"
+#include "plane_step.h"
 
-#include <Eigen/Cholesky>
+#include "symremesh/core/errors.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace symremesh {
 namespace {
@@ -68,32 +69,16 @@ SurfaceRefinedPlane refineOnSurface(const Plane& start, const SymmetryMeasure& m
       if (weigh(tau) < 3) return best;
 
       // Phase 2: one Gauss-Newton step (rotations of n about two tangent axes, and the offset).
-      const Vec3 n0 = plane.normal();
-      const double rho0 = plane.offset() - n0.dot(origin);
-      Eigen::Index axis = 0;
-      n0.cwiseAbs().minCoeff(&axis);
-      const Vec3 a = n0.cross(Vec3::Unit(axis)).normalized();
-      const Vec3 b = n0.cross(a);
-      Mat3 normalMatrix = Mat3::Zero();
-      Vec3 rhs = Vec3::Zero();
-      for (std::size_t i = 0; i < n; ++i) {
-        if (weight[i] == 0.0) continue;
-        const Vec3 p = queries.points[i] - origin;
-        const Vec3& nq = measure.surface().normal(landing.face[i]);
-        const Vec3 q = landing.point[i] - origin;
-        const double side = n0.dot(p) - rho0;
-        const double r = nq.dot(p - 2.0 * side * n0 - q);
-        const double nqn = nq.dot(n0);
-        const Vec3 jac(-2.0 * (a.dot(p) * nqn + side * nq.dot(a)),
-                       -2.0 * (b.dot(p) * nqn + side * nq.dot(b)), 2.0 * nqn);
-        normalMatrix += weight[i] * jac * jac.transpose();
-        rhs -= weight[i] * r * jac;
-      }
-      normalMatrix.diagonal().array() += 1e-12 * normalMatrix.trace() + 1e-300;
-      const Vec3 step = normalMatrix.ldlt().solve(rhs);
-      if (!step.allFinite()) return best;
-      const Vec3 normal = (n0 + step[0] * a + step[1] * b).normalized();
-      const Plane next(normal, rho0 + step[2] + normal.dot(origin));
+      const std::optional<PlaneStep> taken = gaussNewtonPlaneStep(
+          plane, origin, queries.points, weight,
+          [&](std::size_t i) -> const Vec3& { return measure.surface().normal(landing.face[i]); },
+          [&](std::size_t i) -> const Vec3& { return landing.point[i]; });
+      if (!taken) return best;
+      const Plane next = taken->next;
+      const Vec3& normal = taken->normal;
+      const Vec3& n0 = taken->n0;
+      const double rho0 = taken->rho0;
+      const Vec3& step = taken->step;
       // The most any reflection moved (plane_refinement.cpp has the bound).
       const double moved = 2.0 * ((normal - n0).norm() * (2.0 * reach + std::abs(rho0) + std::abs(step[2])) +
                                   std::abs(step[2]));
