@@ -22,7 +22,7 @@ namespace symremesh {
 
 struct MirrorBlendOptions {
   double amount = 0.0;    // in [0, 1]: the fraction of the way to the midway symmetric surface;
-                          // 0 = off (more lowers the symmetry error, and raises the RMSD)
+                          // 0 = off; more lowers the symmetry error and raises the RMSD
   double cutoff = 0.1;    // x the bounding-box diagonal: a vertex whose reflection lies farther
                           // from the surface stays (moves fade out from half of it)
   double exact = 0.0;     // x the diagonal: a vertex whose reflection lies within this of the
