@@ -501,6 +501,9 @@ def main(argv: Optional[List[str]] = None) -> int:
         planes = _planes_from(args)
         import dask
         from distributed import Client, LocalCluster
+        # A loaded machine answers slowly: Dask's default timeouts end connections (and print
+        # their unretrieved TimeoutError on exit) where waiting would have done.
+        dask.config.set({"distributed.comm.timeouts.connect": "120s", "distributed.comm.timeouts.tcp": "300s"})
         if args.scheduler:
             client = Client(args.scheduler)
         else:
@@ -556,9 +559,9 @@ def main(argv: Optional[List[str]] = None) -> int:
         return EXIT_FAILED
     finally:
         if client is not None:
-            client.close()
+            client.close(timeout=120)
         if cluster is not None:
-            cluster.close()
+            cluster.close(timeout=120)
 
 
 if __name__ == "__main__":
