@@ -821,14 +821,16 @@ IndexedMesh readMesh(std::string_view data, MeshFormat format, const std::string
   if (attributes.vertexColors.size() != mesh.numVertices()) attributes.vertexColors.clear();
   if (attributes.vertexNormals.size() != mesh.numVertices()) attributes.vertexNormals.clear();
   // Unit normals or none: a zero or non-finite one (a file's placeholder) drops them all.
+  // In double: a float normal of subnormal components has no usable float length.
   for (Vec3f& n : attributes.vertexNormals) {
-    const float length = n.norm();
-    if (!(std::isfinite(length) && length > 0.0f)) {
+    const Vec3 d = n.cast<double>();
+    const double length = d.norm();
+    if (!(std::isfinite(length) && length > 0.0)) {
       attributes.vertexNormals.clear();
       attributes.warnings.push_back("normals of zero length or not finite: normals ignored");
       break;
     }
-    n /= length;
+    n = (d / length).cast<float>();
   }
   if (mesh.triangles.empty()) {
     if (mesh.positions.empty()) throw InputError(name + ": no vertices and no faces");

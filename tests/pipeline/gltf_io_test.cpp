@@ -150,6 +150,23 @@ TEST_F(GltfIo, RoundTripKeepsPositionsIndicesColoursAndNormals) {
   EXPECT_EQ(doc["buffers"][0]["uri"].get<std::string>().rfind("data:", 0), 0u);
 }
 
+// Normals of subnormal float components (a file's near-zero placeholders) still have a length
+// in double: they are read as unit normals, in glTF and PLY alike.
+TEST_F(GltfIo, NormalsOfSubnormalComponentsAreReadAsUnitNormals) {
+  const IndexedMesh mesh = test::icosphere(1);
+  MeshAttributes tiny;
+  for (const Vec3& p : mesh.positions) tiny.vertexNormals.push_back((1e-40 * p.normalized()).cast<float>());
+  ASSERT_GT(tiny.vertexNormals[0].cwiseAbs().maxCoeff(), 0.0f);  // its float norm() is 0
+  for (const char* name : {"tiny.glb", "tiny.ply"}) {
+    writeMeshFile(path(name), mesh, tiny);
+    MeshAttributes b;
+    readMeshFile(path(name), b);
+    ASSERT_EQ(b.vertexNormals.size(), mesh.numVertices()) << name;
+    for (std::size_t v = 0; v < mesh.numVertices(); ++v)
+      EXPECT_LE((b.vertexNormals[v].cast<double>() - mesh.positions[v].normalized()).norm(), 1e-3) << name;
+  }
+}
+
 TEST_F(GltfIo, WithoutAttributesWritesPositionsAndIndicesOnly) {
   const IndexedMesh mesh = test::icosphere(1);
   writeMeshFile(path("plain.gltf"), mesh);
