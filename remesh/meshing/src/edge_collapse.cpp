@@ -135,6 +135,10 @@ class Collapser {
   std::vector<Plane> planes_;
   std::vector<std::vector<int>> mirror_;
   bool keepStructure_ = true;
+  // With a budget, a face may come to meet one that met the operation's region before: the
+  // input's own intersections move along (held in place, they keep the faces there from
+  // collapsing). Without one the structure's triangulation keeps them where they are.
+  bool movingIntersections_ = false;
   int faces_ = 0;
   double diagonal_ = 1.0;
   double cosMaxTurn_ = 0.5;
@@ -209,6 +213,7 @@ Collapser::Collapser(const IndexedMesh& mesh, const CollapseConstraints& constra
   fixed_ = constraints.fixedVertex.empty() ? std::vector<char>(n, 0) : constraints.fixedVertex;
   diagonal_ = std::max(boundingBox(pos_).diagonal(), 1e-300);
   keepStructure_ = options_.keepStructure;
+  movingIntersections_ = options_.targetFaces > 0;
   cosMaxTurn_ = std::cos(options_.maxNormalTurn * M_PI / 180.0);
   minQuality_ = options_.minQuality;
 
@@ -690,7 +695,7 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
         const int i = alive[k];
         if (box.overlaps(boxes[k]) && trianglesIntersect(now[k], tri_[affected[i]], pg, tri_[g]) &&
             !trianglesIntersect(beforeCorners[i], beforeTri[i], pg, tri_[g]) &&
-            !metBefore())
+            !(movingIntersections_ && metBefore()))
           bad = true;
       }
     });

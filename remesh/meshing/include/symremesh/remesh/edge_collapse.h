@@ -8,9 +8,9 @@
 // lines keep their place). It is done only when the mesh stays a 2-manifold with the input's
 // topology (link condition; no component shrinks below a tetrahedron or a triangle; no border
 // loop closes), no face degenerates or turns over, and no face comes to intersect a face it did
-// not intersect before (a dynamic box tree of the faces), unless that face met the collapse's
-// region before: an intersection the input has may move along the faces around it (held in
-// place, it keeps the faces there from collapsing at all). With mirror maps, a collapse is done
+// not intersect before (a dynamic box tree of the faces); with a budget, unless that face met
+// the collapse's region before: an intersection the input has may move along the faces around it
+// (held in place, it keeps the faces there from collapsing at all). With mirror maps, a collapse is done
 // together with all its mirror images, their vertices placed as the exact reflections of the one
 // computed (on the plane where an image is the edge itself), so exact mirror images stay exact.
 //
