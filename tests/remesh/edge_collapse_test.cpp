@@ -179,9 +179,12 @@ TEST(LindstromTurk, AFlatStarKeepsItsPlaneAtNoCost) {
   EdgeStar star;
   const Vec3 a(0.0, 0.0, 0.0), b(1.0, 0.0, 0.0);
   const std::vector<Vec3> ring = {{-1, -1, 0}, {0.5, -1, 0}, {2, -1, 0}, {2, 1, 0}, {0.5, 1, 0}, {-1, 1, 0}};
-  star.triangles = {{a, ring[0], ring[1]}, {b, ring[1], ring[2]}, {b, ring[2], ring[3]},
-                    {b, ring[3], ring[4]}, {a, ring[4], ring[5]}, {a, ring[5], ring[0]}};
-  star.link = ring;
+  star.clear(0.5 * (a + b));
+  for (const auto& t : std::vector<std::array<Vec3, 3>>{{a, ring[0], ring[1]}, {b, ring[1], ring[2]},
+                                                         {b, ring[2], ring[3]}, {b, ring[3], ring[4]},
+                                                         {a, ring[4], ring[5]}, {a, ring[5], ring[0]}})
+    star.addTriangle(t);
+  for (const Vec3& l : ring) star.addLinkVertex(l);
   star.squaredLength = 1.0;
   const LindstromTurkPlacement p = lindstromTurkPlacement(star);
   ASSERT_TRUE(p.ok);
@@ -194,6 +197,49 @@ TEST(LindstromTurk, AFlatStarKeepsItsPlaneAtNoCost) {
   const LindstromTurkPlacement q = lindstromTurkPlacement(star);
   ASSERT_TRUE(q.ok);
   EXPECT_NEAR(q.position.x(), 0.25, 1e-12);
+}
+
+TEST(LindstromTurk, FansLessTheSharedFacesAreTheStarOfItsTriangles) {
+  // A curved star far from the origin: the faces at a and at b as two fans, the two faces both
+  // hold subtracted once, against every face added once.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  const Vec3 shift(1000.0, -500.0, 250.0);
+  const Vec3 a = shift + Vec3(0, 0, 0), b = shift + Vec3(1, 0, 0.1);
+  std::vector<Vec3> ring = {{-1, -1, 0}, {0.5, -1, 0}, {2, -1, 0}, {2, 1, 0}, {0.5, 1, 0}, {-1, 1, 0}};
+  for (Vec3& r : ring) r = shift + r + Vec3(jitter(rng), jitter(rng), 0.3 * r.squaredNorm() + jitter(rng));
+  const std::vector<std::array<Vec3, 3>> atA = {{a, ring[0], ring[1]}, {a, ring[1], b}, {a, b, ring[4]},
+                                                {a, ring[4], ring[5]}, {a, ring[5], ring[0]}};
+  const std::vector<std::array<Vec3, 3>> atB = {{b, a, ring[1]}, {b, ring[1], ring[2]}, {b, ring[2], ring[3]},
+                                                {b, ring[3], ring[4]}, {b, ring[4], a}};
+  EdgeStar once, fans;
+  once.clear(0.5 * (a + b));
+  fans.clear(0.5 * (a + b));
+  for (const auto& t : atA) once.addTriangle(t);
+  for (std::size_t k : {1u, 2u, 3u}) once.addTriangle(atB[k]);
+  for (const auto* side : {&atA, &atB}) {
+    Mat3 squares = Mat3::Zero();
+    Vec3 sum = Vec3::Zero();
+    for (const auto& t : *side) {
+      const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
+      squares += n * n.transpose();
+      sum += n;
+    }
+    fans.addFan(squares, sum, (*side)[0][0]);
+  }
+  fans.addTriangle(atA[1], -1.0);
+  fans.addTriangle(atA[2], -1.0);
+  for (EdgeStar* s : {&once, &fans}) {
+    for (const Vec3& l : ring) s->addLinkVertex(l);
+    s->squaredLength = (a - b).squaredNorm();
+  }
+  const LindstromTurkPlacement p = lindstromTurkPlacement(once), q = lindstromTurkPlacement(fans);
+  ASSERT_TRUE(p.ok);
+  ASSERT_TRUE(q.ok);
+  EXPECT_LT((p.position - q.position).norm(), 1e-9);
+  const double cost = lindstromTurkCost(once, p.position);
+  EXPECT_GT(cost, 0.0);
+  EXPECT_NEAR(lindstromTurkCost(fans, p.position), cost, 1e-9 * cost);
 }
 
 }  // namespace

@@ -39,6 +39,64 @@ void BoxTree::insert(int id, const Box3& box) {
   ++count_;
 }
 
+void BoxTree::build(const std::vector<std::pair<int, Box3>>& items) {
+  nodes_.clear();
+  free_ = -1;
+  root_ = -1;
+  count_ = 0;
+  std::fill(leafOf_.begin(), leafOf_.end(), -1);
+  if (items.empty()) return;
+  nodes_.reserve(2 * items.size());
+  // Leaves first, at the end of the node array once the inner nodes are laid out.
+  std::vector<std::pair<Vec3, int>> centres;
+  centres.reserve(items.size());
+  std::vector<Node> leaves(items.size());
+  const Vec3 grow = Vec3::Constant(margin_);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const auto& [id, box] = items[k];
+    if (id >= static_cast<int>(leafOf_.size())) leafOf_.resize(id + 1, -1);
+    const Vec3 lo = box.min - grow, hi = box.max + grow;
+    leaves[k].min = Vec3f(roundDown(lo.x()), roundDown(lo.y()), roundDown(lo.z()));
+    leaves[k].max = Vec3f(roundUp(hi.x()), roundUp(hi.y()), roundUp(hi.z()));
+    leaves[k].right = id;
+    leaves[k].height = 0;
+    centres.emplace_back(0.5 * (box.min + box.max), static_cast<int>(k));
+  }
+  buildLeaves_ = &leaves;
+  root_ = buildRange(centres, 0, static_cast<int>(centres.size()), -1);
+  buildLeaves_ = nullptr;
+  count_ = static_cast<int>(items.size());
+}
+
+// The subtree of centres[begin, end): split at the median of the longest axis of their centres.
+int BoxTree::buildRange(std::vector<std::pair<Vec3, int>>& centres, int begin, int end, int parent) {
+  if (end - begin == 1) {
+    const int leaf = allocate();
+    nodes_[leaf] = (*buildLeaves_)[centres[begin].second];
+    nodes_[leaf].parent = parent;
+    leafOf_[nodes_[leaf].right] = leaf;
+    return leaf;
+  }
+  Vec3 lo = centres[begin].first, hi = lo;
+  for (int k = begin + 1; k < end; ++k) {
+    lo = lo.cwiseMin(centres[k].first);
+    hi = hi.cwiseMax(centres[k].first);
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  const int middle = begin + (end - begin) / 2;
+  std::nth_element(centres.begin() + begin, centres.begin() + middle, centres.begin() + end,
+                   [axis](const auto& x, const auto& y) { return x.first[axis] < y.first[axis]; });
+  const int n = allocate();
+  nodes_[n].parent = parent;
+  const int left = buildRange(centres, begin, middle, n);
+  const int right = buildRange(centres, middle, end, n);
+  nodes_[n].left = left;
+  nodes_[n].right = right;
+  refit(n);
+  return n;
+}
+
 void BoxTree::remove(int id) {
   if (id < 0 || id >= static_cast<int>(leafOf_.size()) || leafOf_[id] < 0) return;
   const int leaf = leafOf_[id];

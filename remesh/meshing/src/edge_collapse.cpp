@@ -97,12 +97,30 @@ class Collapser {
   void buildAdjacency();
   void buildComponents();
   void buildMirrors(const CollapseConstraints& constraints);
+  void rebuildTree();
   // Local queries on the current mesh.
   int edgeFaces(int u, int w, int* faces) const;
   bool isLineEdge(int u, int w) const;
   bool isBorderVertex(int v) const;
   int rank(int v) const;
-  void neighbors(int v, std::vector<int>& out) const;
+  // The vertex's neighbours (sorted), whether each edge to them is a line, and its rank without
+  // the fixed flag; cached until the vertex's faces change.
+  struct Link {
+    std::vector<int> vertices;
+    std::vector<char> line;
+    char rank = 0;
+  };
+  const Link& link(int v) const;
+  // The vertex's faces as the Lindstrom-Turk sums need them, and its neighbours; cached until
+  // its faces or a neighbour's position change.
+  struct Fan {
+    Mat3 squares = Mat3::Zero();  // Σ n nᵀ over its faces, n the area normal
+    Vec3 sum = Vec3::Zero();      // Σ n
+    Vec3 linkSum = Vec3::Zero();  // Σ (x − v) over its neighbours x
+    int linkCount = 0;
+    Eigen::AlignedBox3d box;      // of it and its neighbours
+  };
+  const Fan& fan(int v) const;
   // Operations.
   Orbit orbit(int a, int b) const;
   Plan plan(int a, int b) const;
@@ -144,6 +162,7 @@ class Collapser {
   double cosMaxTurn_ = 0.5;
   double minQuality_ = 0.05;
   BoxTree tree_;
+  int treeFaces_ = 0;  // faces when the tree was built
   std::priority_queue<HeapEntry> heap_;
   CollapseReport report_;
 
@@ -167,10 +186,20 @@ class Collapser {
   int savedFaceCount_ = 0;
   std::vector<std::pair<int, int>> savedComponentVertices_;
   std::vector<int> alias_;  // per vertex killed by the open operation: the vertex it went into
-  std::vector<int> scratchA_, scratchB_, scratchC_;
-  mutable std::vector<int> rankScratch_, starScratch_;
+  std::vector<int> scratchC_;
+  struct Work {  // apply()'s arrays, kept between operations
+    std::vector<int> region, affected, alive, ring;
+    std::vector<FaceShape> before;
+    std::vector<std::array<Vec3, 3>> beforeCorners, now;
+    std::vector<std::array<int, 3>> beforeTri;
+    std::vector<Box3> boxes;
+  } work_;
+  mutable std::vector<std::pair<int, int>> linkScratch_;
   mutable EdgeStar star_;
-  mutable std::vector<char> rank_, rankValid_;  // per vertex, valid until its faces change
+  mutable std::vector<Link> link_;
+  mutable std::vector<char> linkValid_;  // per vertex, valid until its faces change
+  mutable std::vector<Fan> fan_;
+  mutable std::vector<char> fanValid_;
   std::vector<char> border_;                     // per vertex: on a mesh border
 };
 
@@ -200,8 +229,10 @@ Collapser::Collapser(const IndexedMesh& mesh, const CollapseConstraints& constra
   faceStamp_.assign(m, 0);
   vertexStamp_.assign(n, 0);
   alias_.assign(n, -1);
-  rank_.assign(n, 0);
-  rankValid_.assign(n, 0);
+  link_.assign(n, {});
+  linkValid_.assign(n, 0);
+  fan_.resize(n);
+  fanValid_.assign(n, 0);
   label_ = constraints.faceLabel.empty() ? std::vector<int>(m, 0) : constraints.faceLabel;
   int labels = 0;
   for (int l : label_) labels = std::max(labels, l + 1);
@@ -221,13 +252,24 @@ Collapser::Collapser(const IndexedMesh& mesh, const CollapseConstraints& constra
   buildComponents();
   buildMirrors(constraints);
 
-  // The face boxes, fattened by a tenth of the mean edge length.
+  if (options_.checkSelfIntersections) rebuildTree();
+}
+
+// The face boxes, fattened by a tenth of the mean edge length, built anew whenever the face
+// count has halved (the faces have grown, and the tree's updates have worn its balance).
+void Collapser::rebuildTree() {
   double edgeSum = 0.0;
-  for (const auto& t : tri_)
+  std::vector<std::pair<int, Box3>> boxes;
+  boxes.reserve(faces_);
+  for (int f = 0; f < static_cast<int>(tri_.size()); ++f) {
+    if (!faceAlive_[f]) continue;
+    const auto& t = tri_[f];
     for (int k = 0; k < 3; ++k) edgeSum += (pos_[t[k]] - pos_[t[(k + 1) % 3]]).norm();
-  tree_ = BoxTree(m > 0 ? 0.1 * edgeSum / (3.0 * m) : 0.0);
-  if (options_.checkSelfIntersections)
-    for (int f = 0; f < m; ++f) tree_.insert(f, boxOf(pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]));
+    boxes.emplace_back(f, boxOf(pos_[t[0]], pos_[t[1]], pos_[t[2]]));
+  }
+  tree_ = BoxTree(boxes.empty() ? 0.0 : 0.1 * edgeSum / (3.0 * boxes.size()));
+  tree_.build(boxes);
+  treeFaces_ = faces_;
 }
 
 void Collapser::buildAdjacency() {
@@ -317,13 +359,9 @@ int Collapser::edgeFaces(int u, int w, int* faces) const {
 }
 
 bool Collapser::isLineEdge(int u, int w) const {
-  // Border vertices stay border vertices and inner ones inner (the link condition): without the
-  // structure only an edge between two border vertices can be a line.
-  if (!keepStructure_ && !(border_[u] && border_[w])) return false;
-  int faces[2];
-  const int count = edgeFaces(u, w, faces);
-  if (count == 1) return true;
-  return count == 2 && keepStructure_ && label_[faces[0]] != label_[faces[1]];
+  const Link& l = link(u);
+  const auto it = std::lower_bound(l.vertices.begin(), l.vertices.end(), w);
+  return it != l.vertices.end() && *it == w && l.line[it - l.vertices.begin()];
 }
 
 bool Collapser::isBorderVertex(int v) const {
@@ -337,22 +375,59 @@ bool Collapser::isBorderVertex(int v) const {
 // 0: inside a patch; 1: on one line (a patch border or a mesh border); 2: a corner.
 int Collapser::rank(int v) const {
   if (keepStructure_ && fixed_[v]) return 2;
-  if (rankValid_[v]) return rank_[v];
-  neighbors(v, rankScratch_);
-  int lines = 0;
-  for (int x : rankScratch_) lines += isLineEdge(v, x) ? 1 : 0;
-  rank_[v] = static_cast<char>(lines == 0 ? 0 : lines == 2 ? 1 : 2);
-  rankValid_[v] = 1;
-  return rank_[v];
+  return link(v).rank;
 }
 
-void Collapser::neighbors(int v, std::vector<int>& out) const {
-  out.clear();
+const Collapser::Link& Collapser::link(int v) const {
+  Link& l = link_[v];
+  if (linkValid_[v]) return l;
+  // Every face at v names two neighbours; the faces an edge (v, x) has are those naming x.
+  linkScratch_.clear();
   for (int f : vfaces_[v])
     for (int x : tri_[f])
-      if (x != v) out.push_back(x);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+      if (x != v) linkScratch_.emplace_back(x, f);
+  std::sort(linkScratch_.begin(), linkScratch_.end());
+  l.vertices.clear();
+  l.line.clear();
+  int lines = 0;
+  for (std::size_t i = 0; i < linkScratch_.size();) {
+    std::size_t j = i;
+    while (j < linkScratch_.size() && linkScratch_[j].first == linkScratch_[i].first) ++j;
+    const int x = linkScratch_[i].first;
+    // A border edge is a line; with the structure kept so is an edge between two patches.
+    bool line = j - i == 1;
+    if (j - i == 2) line = keepStructure_ && label_[linkScratch_[i].second] != label_[linkScratch_[i + 1].second];
+    l.vertices.push_back(x);
+    l.line.push_back(line ? 1 : 0);
+    lines += line ? 1 : 0;
+    i = j;
+  }
+  l.rank = static_cast<char>(lines == 0 ? 0 : lines == 2 ? 1 : 2);
+  linkValid_[v] = 1;
+  return l;
+}
+
+const Collapser::Fan& Collapser::fan(int v) const {
+  Fan& fan = fan_[v];
+  if (fanValid_[v]) return fan;
+  fan.squares.setZero();
+  fan.sum.setZero();
+  for (int f : vfaces_[v]) {
+    const auto& t = tri_[f];
+    const Vec3 n = (pos_[t[1]] - pos_[t[0]]).cross(pos_[t[2]] - pos_[t[0]]);
+    fan.squares += n * n.transpose();
+    fan.sum += n;
+  }
+  fan.linkSum.setZero();
+  fan.box = Eigen::AlignedBox3d(pos_[v]);
+  const std::vector<int>& around = link(v).vertices;
+  for (int x : around) {
+    fan.linkSum += pos_[x] - pos_[v];
+    fan.box.extend(pos_[x]);
+  }
+  fan.linkCount = static_cast<int>(around.size());
+  fanValid_[v] = 1;
+  return fan;
 }
 
 Orbit Collapser::orbit(int a, int b) const {
@@ -426,9 +501,7 @@ Plan Collapser::plan(int a, int b) const {
     p.x = lt.ok ? project(lt.position) : mid;
     // Far from the edge means the star is nearly flat: stay near it. Outside the box of the
     // edge's neighbourhood, repeated placements on a thin flap (an ear) walk outwards into a spike.
-    Eigen::AlignedBox3d box(pos_[a]);
-    box.extend(pos_[b]);
-    for (const Vec3& x : star_.link) box.extend(x);
+    const Eigen::AlignedBox3d box = fan(a).box.merged(fan(b).box);
     if ((p.x - mid).norm() > 2.0 * std::sqrt(star_.squaredLength) || !box.contains(p.x)) p.x = mid;
   }
   p.cost = lindstromTurkCost(star_, p.x);
@@ -437,19 +510,29 @@ Plan Collapser::plan(int a, int b) const {
 }
 
 // The faces around edge (a, b), the two it removes too (their swept volume is part of the
-// error, as in Lindstrom and Turk), the lines from its ends, its link.
+// error, as in Lindstrom and Turk), the lines from its ends, its link: the ends' fans, less the
+// faces both hold.
 void Collapser::starOf(int a, int b, const std::vector<int>& on, EdgeStar& star) const {
-  star.clear();
-  auto holds = [&](const std::array<int, 3>& t, int v) { return t[0] == v || t[1] == v || t[2] == v; };
-  for (int f : vfaces_[a]) star.triangles.push_back({pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]});
-  for (int f : vfaces_[b])
-    if (!holds(tri_[f], a)) star.triangles.push_back({pos_[tri_[f][0]], pos_[tri_[f][1]], pos_[tri_[f][2]]});
+  const Vec3 o = 0.5 * (pos_[a] + pos_[b]);
+  star.clear(o);
+  const Fan& fa = fan(a);
+  const Fan& fb = fan(b);
+  star.addFan(fa.squares, fa.sum, pos_[a]);
+  star.addFan(fb.squares, fb.sum, pos_[b]);
+  for (int f : vfaces_[a]) {
+    const auto& t = tri_[f];
+    if (t[0] == b || t[1] == b || t[2] == b) star.addTriangle({pos_[t[0]], pos_[t[1]], pos_[t[2]]}, -1.0);
+  }
+  // The link: each end's neighbours but the other end.
+  star.linkSum = fa.linkSum + fa.linkCount * (pos_[a] - o) - (pos_[b] - o) + fb.linkSum +
+                 fb.linkCount * (pos_[b] - o) - (pos_[a] - o);
+  star.linkCount = fa.linkCount + fb.linkCount - 2;
   for (int end : {a, b}) {
-    neighbors(end, starScratch_);
-    for (int x : starScratch_) {
-      if (x == a || x == b) continue;
-      if (isLineEdge(end, x)) star.lines.push_back({pos_[end], pos_[x]});
-      star.link.push_back(pos_[x]);
+    const Link& l = link(end);
+    if (l.rank == 0) continue;  // no line at it
+    for (std::size_t i = 0; i < l.vertices.size(); ++i) {
+      const int x = l.vertices[i];
+      if (x != a && x != b && l.line[i]) star.lines.push_back({pos_[end], pos_[x]});
     }
   }
   for (int i : on) star.planes.push_back(planes_[i]);
@@ -463,7 +546,8 @@ void Collapser::saveFace(int f) {
 }
 
 void Collapser::saveVertex(int v) {
-  rankValid_[v] = 0;  // its faces are about to change (and back, on a rollback)
+  linkValid_[v] = 0;  // its faces are about to change (and back, on a rollback)
+  fanValid_[v] = 0;
   if (vertexStamp_[v] == stamp_) return;
   vertexStamp_[v] = stamp_;
   SavedVertex s{v, vfaces_[v], pos_[v], vertexAlive_[v], fixed_[v], border_[v], {}};
@@ -486,7 +570,8 @@ void Collapser::rollback() {
     border_[it->v] = it->border;
     for (std::size_t i = 0; i < mirror_.size(); ++i) mirror_[i][it->v] = it->mirror[i];
     alias_[it->v] = -1;
-    rankValid_[it->v] = 0;
+    linkValid_[it->v] = 0;
+    fanValid_[it->v] = 0;
   }
   for (auto it = savedComponentVertices_.rbegin(); it != savedComponentVertices_.rend(); ++it)
     componentVertices_[it->first] = it->second;
@@ -498,11 +583,10 @@ bool Collapser::canCollapse(int u, int w) {
   int shared[2];
   const int count = edgeFaces(u, w, shared);
   if (count < 1 || count > 2) return false;
-  neighbors(u, scratchA_);
-  neighbors(w, scratchB_);
+  const std::vector<int>& nu = link(u).vertices;
+  const std::vector<int>& nw = link(w).vertices;
   scratchC_.clear();
-  std::set_intersection(scratchA_.begin(), scratchA_.end(), scratchB_.begin(), scratchB_.end(),
-                        std::back_inserter(scratchC_));
+  std::set_intersection(nu.begin(), nu.end(), nw.begin(), nw.end(), std::back_inserter(scratchC_));
   std::array<int, 2> opposite{-1, -1};
   for (int k = 0; k < count; ++k)
     for (int x : tri_[shared[k]])
@@ -546,8 +630,10 @@ void Collapser::collapse(int u, int w) {
         list.erase(std::remove(list.begin(), list.end(), f), list.end());
       }
     } else {
-      for (int& x : t)
+      for (int& x : t) {
         if (x == u) x = w;
+        else if (x != w) saveVertex(x);  // its neighbour u becomes w
+      }
       vfaces_[w].push_back(f);
     }
   }
@@ -570,20 +656,25 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
   savedFaceCount_ = faces_;
 
   // The region: every vertex of the orbit, and its faces with their shapes before the operation.
-  std::vector<int> region;
+  std::vector<int>& region = work_.region;
+  region.clear();
   for (int g = 0; g < o.size; ++g) {
     if (o.a[g] >= 0) region.push_back(o.a[g]);
     if (o.b[g] >= 0) region.push_back(o.b[g]);
   }
   std::sort(region.begin(), region.end());
   region.erase(std::unique(region.begin(), region.end()), region.end());
-  std::vector<int> affected;
+  std::vector<int>& affected = work_.affected;
+  affected.clear();
   for (int v : region) affected.insert(affected.end(), vfaces_[v].begin(), vfaces_[v].end());
   std::sort(affected.begin(), affected.end());
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-  std::vector<FaceShape> before(affected.size());
-  std::vector<std::array<Vec3, 3>> beforeCorners(affected.size());
-  std::vector<std::array<int, 3>> beforeTri(affected.size());
+  std::vector<FaceShape>& before = work_.before;
+  std::vector<std::array<Vec3, 3>>& beforeCorners = work_.beforeCorners;
+  std::vector<std::array<int, 3>>& beforeTri = work_.beforeTri;
+  before.resize(affected.size());
+  beforeCorners.resize(affected.size());
+  beforeTri.resize(affected.size());
   for (std::size_t i = 0; i < affected.size(); ++i) {
     const auto& t = tri_[affected[i]];
     beforeTri[i] = t;
@@ -645,7 +736,8 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
   }
 
   // Geometry: no degenerate face, no face turned over.
-  std::vector<int> alive;
+  std::vector<int>& alive = work_.alive;
+  alive.clear();
   for (std::size_t i = 0; i < affected.size(); ++i) {
     const int f = affected[i];
     if (!faceAlive_[f]) continue;
@@ -669,8 +761,10 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
       const auto it = std::lower_bound(affected.begin(), affected.end(), f);
       return it != affected.end() && *it == f ? static_cast<int>(it - affected.begin()) : -1;
     };
-    std::vector<std::array<Vec3, 3>> now(alive.size());
-    std::vector<Box3> boxes(alive.size());
+    std::vector<std::array<Vec3, 3>>& now = work_.now;
+    std::vector<Box3>& boxes = work_.boxes;
+    now.resize(alive.size());
+    boxes.resize(alive.size());
     Box3 all{Vec3::Constant(std::numeric_limits<double>::infinity()),
              Vec3::Constant(-std::numeric_limits<double>::infinity())};
     for (std::size_t k = 0; k < alive.size(); ++k) {
@@ -734,23 +828,26 @@ bool Collapser::apply(int a, int b, const Plan& plan) {
   if (o.classes > 1) ++report_.mirroredOperations;
   // Every edge whose star changed gets its new cost: those at the survivors and at their
   // neighbours (a memoryless cost that fell would otherwise wait behind its old one).
-  std::vector<int> ring;
+  std::vector<int>& ring = work_.ring;
+  ring.clear();
   for (int c = 0; c < o.classes; ++c) {
     ring.push_back(survivor[c]);
-    neighbors(survivor[c], scratchA_);
-    ring.insert(ring.end(), scratchA_.begin(), scratchA_.end());
+    const std::vector<int>& around = link(survivor[c]).vertices;
+    ring.insert(ring.end(), around.begin(), around.end());
   }
   std::sort(ring.begin(), ring.end());
   ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-  for (int v : ring) ++version_[v];
+  for (int v : ring) {
+    ++version_[v];
+    fanValid_[v] = 0;  // its faces moved
+  }
   for (int v : ring) pushEdgesOf(v, ring);
   return true;
 }
 
 // Pushes the edges at v, except those to a vertex of `skip` (sorted) below v: pushed from there.
 void Collapser::pushEdgesOf(int v, const std::vector<int>& skip) {
-  neighbors(v, scratchB_);
-  for (int x : scratchB_) {
+  for (int x : link(v).vertices) {
     if (x < v && std::binary_search(skip.begin(), skip.end(), x)) continue;
     const Plan p = plan(v, x);
     if (p.ok) heap_.push({p.cost, v, x, version_[v], version_[x]});
@@ -759,11 +856,9 @@ void Collapser::pushEdgesOf(int v, const std::vector<int>& skip) {
 
 void Collapser::rebuildHeap() {
   heap_ = {};
-  std::vector<int> around;
   for (int v = 0; v < static_cast<int>(pos_.size()); ++v) {
     if (!vertexAlive_[v]) continue;
-    neighbors(v, around);
-    for (int x : around) {
+    for (int x : link(v).vertices) {
       if (x < v) continue;
       const Plan p = plan(v, x);
       if (p.ok) heap_.push({p.cost, v, x, version_[v], version_[x]});
@@ -790,7 +885,7 @@ CollapseResult Collapser::run() {
       if (keepStructure_ && target > 0) {
         report_.structureFaces = faces_;
         keepStructure_ = false;
-        std::fill(rankValid_.begin(), rankValid_.end(), 0);
+        std::fill(linkValid_.begin(), linkValid_.end(), 0);
         passes = 0;
         applied = 0;
         rebuildHeap();
@@ -819,7 +914,10 @@ CollapseResult Collapser::run() {
       heap_.push({p.cost, e.a, e.b, e.va, e.vb});
       continue;
     }
-    if (apply(e.a, e.b, p)) ++applied;
+    if (apply(e.a, e.b, p)) {
+      ++applied;
+      if (options_.checkSelfIntersections && 2 * faces_ <= treeFaces_) rebuildTree();
+    }
   }
   report_.reachedTarget = done();
   if (target > 0 && !report_.reachedTarget)

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 
 namespace symremesh {
@@ -68,7 +69,6 @@ class Constraints {
   std::array<double, 3> b_{};
 };
 
-// The vertex's volume term for triangle t: n_t·v − n_t·t₀ (six times the swept volume).
 Vec3 areaNormal(const std::array<Vec3, 3>& t) { return (t[1] - t[0]).cross(t[2] - t[0]); }
 
 // |e × (v − a)|² = (v − a)ᵀ(|e|²I − eeᵀ)(v − a): twice the area v sweeps over the line a + s e.
@@ -76,24 +76,54 @@ Mat3 lineHessian(const Vec3& e) { return e.squaredNorm() * Mat3::Identity() - e 
 
 }  // namespace
 
+void EdgeStar::clear(const Vec3& newOrigin) {
+  origin = newOrigin;
+  normalSquares.setZero();
+  normalOffsets.setZero();
+  offsetSquares = 0.0;
+  normalSum.setZero();
+  offsetSum = 0.0;
+  lines.clear();
+  linkSum.setZero();
+  linkCount = 0;
+  planes.clear();
+  squaredLength = 0.0;
+}
+
+void EdgeStar::addTriangle(const std::array<Vec3, 3>& t, double sign) {
+  const Vec3 n = areaNormal(t);
+  const double offset = n.dot(t[0] - origin);
+  normalSquares += sign * n * n.transpose();
+  normalOffsets += sign * offset * n;
+  offsetSquares += sign * offset * offset;
+  normalSum += sign * n;
+  offsetSum += sign * offset;
+}
+
+void EdgeStar::addFan(const Mat3& squares, const Vec3& sum, const Vec3& through) {
+  // Every face of the fan has offset n·d, d = through − origin.
+  const Vec3 d = through - origin;
+  const Vec3 Sd = squares * d;
+  normalSquares += squares;
+  normalOffsets += Sd;
+  offsetSquares += d.dot(Sd);
+  normalSum += sum;
+  offsetSum += sum.dot(d);
+}
+
+void EdgeStar::addLinkVertex(const Vec3& l) {
+  linkSum += l - origin;
+  ++linkCount;
+}
+
+// Solved about the star's origin y = v − origin; the position returned is v.
 LindstromTurkPlacement lindstromTurkPlacement(const EdgeStar& star) {
+  const Vec3& o = star.origin;
   Constraints constraints;
-  for (const Plane& plane : star.planes) constraints.add(plane.normal(), plane.offset());
+  for (const Plane& plane : star.planes) constraints.add(plane.normal(), plane.offset() - plane.normal().dot(o));
   // Volume preservation, then volume optimisation.
-  Vec3 normalSum = Vec3::Zero();
-  double volumeSum = 0.0;
-  Mat3 H = Mat3::Zero();
-  Vec3 c = Vec3::Zero();
-  for (const auto& t : star.triangles) {
-    const Vec3 n = areaNormal(t);
-    const double d = n.dot(t[0]);
-    normalSum += n;
-    volumeSum += d;
-    H += n * n.transpose();
-    c += d * n;
-  }
-  constraints.add(normalSum, volumeSum);
-  constraints.addFromGradient(H, c);
+  constraints.add(star.normalSum, star.offsetSum);
+  constraints.addFromGradient(star.normalSquares, star.normalOffsets);
   // Lines: the area swept over them.
   if (!star.lines.empty()) {
     Mat3 L = Mat3::Zero();
@@ -101,36 +131,28 @@ LindstromTurkPlacement lindstromTurkPlacement(const EdgeStar& star) {
     for (const auto& [end, other] : star.lines) {
       const Mat3 h = lineHessian(other - end);
       L += h;
-      l += h * other;
+      l += h * (other - o);
     }
     constraints.addFromGradient(L, l);
   }
   // Shape: the link's centroid.
-  if (!star.link.empty()) {
-    Vec3 sum = Vec3::Zero();
-    for (const Vec3& p : star.link) sum += p;
-    constraints.addFromGradient(static_cast<double>(star.link.size()) * Mat3::Identity(), sum);
-  }
+  if (star.linkCount > 0)
+    constraints.addFromGradient(static_cast<double>(star.linkCount) * Mat3::Identity(), star.linkSum);
   LindstromTurkPlacement placement;
-  placement.ok = constraints.solve(placement.position);
+  Vec3 y = Vec3::Zero();
+  placement.ok = constraints.solve(y);
+  placement.position = y + o;
   return placement;
 }
 
 double lindstromTurkCost(const EdgeStar& star, const Vec3& v, const LindstromTurkWeights& weights) {
-  double volume = 0.0;
-  for (const auto& t : star.triangles) {
-    const Vec3 n = areaNormal(t);
-    const double swept = n.dot(v) - n.dot(t[0]);
-    volume += swept * swept;
-  }
+  // Σ (n·y − offset)² = yᵀ(Σ n nᵀ)y − 2 y·Σ offset n + Σ offset².
+  const Vec3 y = v - star.origin;
+  const double volume = std::max(
+      0.0, y.dot(star.normalSquares * y) - 2.0 * y.dot(star.normalOffsets) + star.offsetSquares);
   double boundary = 0.0;
   for (const auto& [end, other] : star.lines) boundary += (other - end).cross(v - other).squaredNorm();
-  double shape = 0.0;
-  if (weights.shape > 0.0)
-    for (const Vec3& p : star.link) shape += (v - p).squaredNorm();
-  const double L2 = star.squaredLength;
-  return weights.volume * volume / 36.0 + weights.boundary * boundary / 4.0 * L2 +
-         weights.shape * shape * L2 * L2;
+  return weights.volume * volume / 36.0 + weights.boundary * boundary / 4.0 * star.squaredLength;
 }
 
 }  // namespace symremesh

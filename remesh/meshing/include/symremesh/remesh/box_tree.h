@@ -2,7 +2,8 @@
 // returns every box that meets a given one. The edge collapse keeps one box per face in it to test
 // the faces a collapse moves against the rest of the mesh (Catto's dynamic AABB tree of Box2D:
 // leaves hold fattened boxes so small moves need no update; inserts descend by the surface-area
-// cost and the path up is rebalanced by rotations, so depth stays O(log n)).
+// cost and the path up is rebalanced by rotations, so depth stays O(log n)). A whole set of boxes
+// is built top down instead, by median splits, its nodes laid out depth first.
 #pragma once
 
 #include "symremesh/core/types.h"
@@ -49,6 +50,8 @@ class BoxTree {
 
   // Inserts the box of item `id` (ids are small non-negative integers chosen by the caller).
   void insert(int id, const Box3& box);
+  // Replaces the tree by one holding these items (id, box), built top down.
+  void build(const std::vector<std::pair<int, Box3>>& items);
   // Removes item `id` (no-op when it is not in the tree).
   void remove(int id);
   // Updates item `id`'s box: re-inserted only when the new box leaves the fattened one.
@@ -102,6 +105,7 @@ class BoxTree {
     }
   };
   int allocate();
+  int buildRange(std::vector<std::pair<Vec3, int>>& centres, int begin, int end, int parent);
   void release(int n);
   void insertLeaf(int leaf);
   void removeLeaf(int leaf);
@@ -115,6 +119,7 @@ class BoxTree {
   int free_ = -1;
   int count_ = 0;
   mutable std::vector<int> stack_;
+  const std::vector<Node>* buildLeaves_ = nullptr;  // during build()
 };
 
 }  // namespace symremesh
