@@ -395,11 +395,9 @@ void expectExactMirrorAt50Proxies(const SurfaceMesh& mesh, const std::vector<Sym
   }
 }
 
-// Suzanne is a mirror image vertex for vertex (after the repair drops the flap its fanned quads
-// make on the plane), and its head's halves become one triangulation; its eyes, which pass
-// through the head, keep their own (about 80 % of its faces have twins): every output vertex is
-// paired, and where the eyes' triangles differ (collapsed apart, in their own order) the surface
-// is a mirror image to 1e-5 (seed 5: 1.9e-6).
+// Suzanne is a mirror image vertex for vertex to 1e-7 (after the repair drops the flap its fanned
+// quads make on the plane); its eyes, which pass through the head, are each other's image face for
+// face. Mirrored like the head (their twins are 1e-7 apart, not exact), they come out exact too.
 TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
   SYMREMESH_REQUIRE_SHARED_MESH(path, "suzanne.obj");
   const RepairResult repaired = repairMesh(readMeshFile(path));
@@ -408,7 +406,7 @@ TEST(RemeshSurface, SuzanneWithDetectionSupportIsAnExactMirrorImage) {
   const std::vector<SymmetryPlane> planes = topPlane(repaired.mesh);
   ASSERT_EQ(planes.size(), 1u);
   ASSERT_FALSE(planes[0].faceSupport.empty());
-  expectExactMirrorAt50Proxies(repaired.mesh, planes, {1, 4, 5, 7, 15}, 1e-5);
+  expectExactMirrorAt50Proxies(repaired.mesh, planes, {1, 4, 5, 7, 15});
 }
 
 // face.obj's halves share most vertex positions but not their triangles: only about 78 % of its

@@ -31,9 +31,10 @@ void MirrorHalvesOptions::validate() const {
 
 namespace {
 
-// A face's twin: the face whose centroid is its reflected centroid within this x the diagonal
-// (a detected plane is placed to about 1e-6 of it, so exact mirror images match within a few 1e-6).
-constexpr double kTwinDistance = 1e-5;
+// A face's twin: the face whose centroid is its reflected centroid within this x the diagonal,
+// an exact mirror image to rounding. Twins a little apart (suzanne's eyes, 1e-7 apart, whose
+// partitions then came out apart) are mirrored like the rest, which makes them exact.
+constexpr double kTwinDistance = 1e-9;
 // A component whose faces all have twins is left as it is (to rounding of the area sums).
 constexpr double kTwinnedFraction = 1.0 - 1e-9;
 
