@@ -114,7 +114,7 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
                   "without a budget, secondary points: split a chord while the boundary is farther from it than this x the bbox diagonal")
       ->check(CLI::Range(1e-6, 1.0))->capture_default_str()->group(advanced);
   cmd->add_option("--fit-iterations", m.fit.iterations,
-                  "least-squares steps moving the output vertices towards the input, mirror images kept (0 = off)")
+                  "least-squares steps (at most: it stops when one gains less than 1 %) moving the output vertices towards the input, mirror images kept (0 = off)")
       ->check(CLI::Range(0, 100))->capture_default_str()->group(advanced);
   cmd->add_option("--proxy-map", proxyMap, "write the (split) input with a proxy id and colour per face (PLY)")->group(advanced);
   cmd->add_flag_callback("--no-attributes", [&o] { o.attributes = false; },

@@ -97,8 +97,9 @@ TEST(VertexFit, FollowsARigidMotion) {
   IndexedMesh moved = transformed(coarse, motion);
   const VertexFitReport a = fitVertexPositions(fine, {}, coarse.triangles, coarse.positions, {});
   const VertexFitReport b = fitVertexPositions(transformed(fine, motion), {}, moved.triangles, moved.positions, {});
-  EXPECT_EQ(a.steps, 3);
-  EXPECT_EQ(b.steps, 3);
+  EXPECT_GE(a.steps, 3);
+  EXPECT_LE(a.steps, VertexFitOptions{}.iterations);
+  EXPECT_EQ(b.steps, a.steps);
   EXPECT_LT(a.objectiveAfter, 0.7 * a.objectiveBefore);
   for (std::size_t v = 0; v < coarse.positions.size(); ++v)
     EXPECT_LE((motion.apply(coarse.positions[v]) - moved.positions[v]).norm(), 1e-9 * motion.scale);

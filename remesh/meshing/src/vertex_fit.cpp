@@ -581,7 +581,7 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
     objective = next;
     parts = nextParts;
     ++report.steps;
-    if (gain < 1e-3) break;
+    if (gain < 1e-2) break;  // what is left is below what the evaluation resolves
   }
   report.objectiveAfter = std::sqrt(parts.distance) / diagonal;
   report.symmetryAfter = std::sqrt(parts.symmetry) / diagonal;

@@ -25,7 +25,10 @@
 namespace symremesh {
 
 struct VertexFitOptions {
-  int iterations = 3;        // Gauss-Newton steps; 0 = no fit
+  int iterations = 10;       // Gauss-Newton steps at most; 0 = no fit. The fit stops sooner, at
+                             // the first step that lowers the squared objective by less than 1 %
+                             // (bunny at 500 faces: 4 steps; the cow at 200, thin legs whose
+                             // moves are halved: 9)
   double damping = 0.01;     // weight of the pull back to the starting positions, relative to the
                              // mean diagonal of the data term per vertex (keeps the tangential
                              // drift that point-to-plane residuals leave free in check; 0.01
