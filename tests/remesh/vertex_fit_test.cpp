@@ -105,6 +105,31 @@ TEST(VertexFit, FollowsARigidMotion) {
     EXPECT_LE((motion.apply(coarse.positions[v]) - moved.positions[v]).norm(), 1e-9 * motion.scale);
 }
 
+// The point term opens only where the input's two sides disagree: on an exact mirror input the fit
+// is the point-to-plane one to the bit; with one side of the input pushed out by 2 % it changes it.
+TEST(VertexFit, ThePointTermActsOnlyWhereTheInputIsNotItsOwnMirrorImage) {
+  const IndexedMesh fine = icosphere(3);
+  const IndexedMesh coarse = icosphere(1);
+  VertexFitOptions plane, point;
+  plane.pointWeight = 0.0;
+  point.pointWeight = 1.0;
+  auto fitted = [&](const IndexedMesh& input, const VertexFitOptions& options) {
+    std::vector<Vec3> x = coarse.positions;
+    fitVertexPositions(input, {kPlaneX}, coarse.triangles, x, options);
+    return x;
+  };
+  EXPECT_EQ(fitted(fine, plane), fitted(fine, point));
+  IndexedMesh lopsided = fine;
+  for (Vec3& p : lopsided.positions)
+    if (p.x() > 0.0) p.x() *= 1.02;
+  const std::vector<Vec3> a = fitted(lopsided, plane), b = fitted(lopsided, point);
+  EXPECT_NE(a, b);
+  // Both keep the mirror pairs exact.
+  const std::vector<int> partner = mirrorOf(coarse.positions, kPlaneX, 1e-12);
+  for (std::size_t v = 0; v < b.size(); ++v)
+    if (partner[v] >= 0) EXPECT_LE((kPlaneX.reflectPoint(b[v]) - b[partner[v]]).norm(), 1e-12);
+}
+
 // A veto on every move of vertex 0 keeps it, and its mirror image, where they were.
 TEST(VertexFit, TheCallersVetoKeepsAVertexAndItsMirror) {
   const IndexedMesh fine = icosphere(3);

@@ -34,6 +34,7 @@ struct MirrorGroups {
   std::vector<int> root;
   std::vector<Mat3> toRoot;           // L_v
   std::vector<Eigen::MatrixXd> basis; // per vertex that is a root: 3 x d
+  std::vector<std::vector<int>> partner;  // per plane, per vertex: its mirror partner or -1
   int groups = 0;
 };
 
@@ -62,12 +63,13 @@ MirrorGroups findMirrorGroups(const std::vector<Vec3>& positions, const std::vec
   std::vector<std::vector<Mat3>> constraints(n);  // per root: matrices C with C δ_root = 0
 
   std::vector<char> linked(n, 0);
+  std::vector<std::vector<int>> partners;
   for (const Plane& plane : planes) {
     const Vec3 m = plane.normal();
     const Mat3 reflection = Mat3::Identity() - 2.0 * m * m.transpose();
     // One partner each, closest first: coincident vertices (touching pieces of a soup) would make
     // a nearest-vertex map one-sided.
-    const std::vector<int> partner = mirrorVertices(positions, plane, tolerance);
+    const std::vector<int>& partner = partners.emplace_back(mirrorVertices(positions, plane, tolerance));
     for (int v = 0; v < n; ++v) {
       const int w = partner[v];
       if (w < 0 || w < v) continue;  // each pair once (w == v: on the plane)
@@ -112,6 +114,7 @@ MirrorGroups findMirrorGroups(const std::vector<Vec3>& positions, const std::vec
     groups.basis[v].resize(3, static_cast<int>(free.size()));
     for (std::size_t k = 0; k < free.size(); ++k) groups.basis[v].col(static_cast<int>(k)) = eig.eigenvectors().col(free[k]);
   }
+  groups.partner = std::move(partners);
   return groups;
 }
 
@@ -242,8 +245,17 @@ struct Objective {
   double total(double weight) const { return distance + weight * symmetry; }
 };
 
+// Point-to-point where a mirror pair's two input sheets (a side and the other's image) disagree:
+// their tangent planes can meet far off, and point-to-plane alone slides the pair there, folding
+// its faces; the point term keeps it between the sheets.
+struct PointTerm {
+  const std::vector<double>* faces = nullptr;  // per output face: the term's weight (0: none)
+};
+constexpr double kConflictStart = 2e-3;
+
 Objective residuals(const Target& target, const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& faces,
-                    const SymmetryTerm& symmetry, std::vector<Residual>& out, Hints& hints) {
+                    const SymmetryTerm& symmetry, const PointTerm& point, std::vector<Residual>& out,
+                    Hints& hints) {
   const IndexedMesh& surface = target.mesh;
   const Samples& input = target.samples;
   const bool first = hints.forward.empty();
@@ -290,6 +302,7 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     }
     hints.backwardStart = std::move(firstPoint);
   }
+  std::vector<Vec3> offsets(backward.size(), Vec3::Zero());  // s - its nearest input point
   std::vector<Vec3> quadraturePoints(backward.size());
   for (std::size_t i = 0; i < backward.size(); ++i) {
     const Residual& r = backward[i];
@@ -312,6 +325,7 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
     }
     r.direction = n;
     r.value = n.dot(s - c.point);
+    offsets[i] = s - c.point;
     return c.triangle;
   });
   hints.backwardPoint = std::move(nearest);
@@ -363,6 +377,16 @@ Objective residuals(const Target& target, const std::vector<Vec3>& x, const std:
   divide(mirrored, totalWeight, 2.0 * symmetry.weight);
   out = std::move(forward);
   out.insert(out.end(), backward.begin(), backward.end());
+  // The point term: the same output-to-input offsets along the two tangent directions too.
+  if (point.faces)
+    for (std::size_t i = 0; i < backward.size(); ++i) {
+      const Residual& r = backward[i];
+      const double weight = (*point.faces)[r.face];
+      if (!(weight > 0.0) || r.direction.isZero(0.0)) continue;
+      const Vec3 helper = std::abs(r.direction.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+      const Vec3 t1 = r.direction.cross(helper).normalized(), t2 = r.direction.cross(t1);
+      for (const Vec3& t : {t1, t2}) out.push_back({weight * r.weight, t.dot(offsets[i]), t, r.face, r.bary});
+    }
   for (const Residual& r : mirrored)
     if (r.weight > 0.0) out.push_back(r);
   return objective;
@@ -451,7 +475,28 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
   SymmetryTerm symmetry;
   if (options.symmetryWeight > 0.0 && !planes.empty())
     symmetry = {&planes.front(), options.symmetryWeight, options.symmetryCutoff * diagonal};
-  Objective parts = residuals(target, x, faces, symmetry, rs, hints);
+  // Where the input is not its own mirror image the two sheets of a pair disagree: per vertex, how
+  // far the reflection of its nearest input point lies from the input; the point term fades in
+  // from kConflictStart to twice it (x diagonal), so exact mirror inputs fit as plain ones do.
+  std::vector<double> pointFaces(faces.size(), 0.0);
+  if (options.pointWeight > 0.0 && !groups.partner.empty()) {
+    std::vector<double> conflict(n, 0.0);
+    parallelFor(n, [&](std::size_t v) {
+      for (std::size_t k = 0; k < groups.partner.size(); ++k) {
+        if (groups.partner[k][v] < 0) continue;
+        const Vec3 here = target.tree.closest(positions[v]).point;
+        const double there = std::sqrt(target.tree.closest(planes[k].reflectPoint(here)).squaredDistance);
+        conflict[v] = std::max(conflict[v], there / diagonal);
+      }
+    }, 256);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      double c = 0.0;
+      for (int v : faces[f]) c = std::max(c, conflict[v]);
+      pointFaces[f] = options.pointWeight * std::clamp(c / kConflictStart - 1.0, 0.0, 1.0);
+    }
+  }
+  const PointTerm point{&pointFaces};
+  Objective parts = residuals(target, x, faces, symmetry, point, rs, hints);
   double objective = parts.total(symmetry.weight);
   report.objectiveBefore = std::sqrt(parts.distance) / diagonal;
   report.symmetryBefore = std::sqrt(parts.symmetry) / diagonal;
@@ -573,7 +618,7 @@ VertexFitReport fitVertexPositions(const VertexFitTarget& prepared, const std::v
         break;
       }
     }
-    const Objective nextParts = residuals(target, candidate, faces, symmetry, rs, hints);
+    const Objective nextParts = residuals(target, candidate, faces, symmetry, point, rs, hints);
     const double next = nextParts.total(symmetry.weight);
     if (!(next < objective)) break;
     const double gain = 1.0 - next / objective;

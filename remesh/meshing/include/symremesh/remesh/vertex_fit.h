@@ -3,7 +3,8 @@
 // the surface (outside it at the patch rims). The fit moves the vertices of the output mesh to
 // lower the two-sided squared distance to the input (the RMSD's two halves: area-uniform points of the
 // input to the output; quadrature points of the output triangles to the input, by the
-// triangle areas), by damped Gauss-Newton steps with point-to-plane residuals. Vertices that are
+// triangle areas), by damped Gauss-Newton steps with point-to-plane residuals (point-to-point too
+// where a mirror pair's two sides of the input disagree). Vertices that are
 // each other's exact mirror image in a plane (or their own: on the plane) move as one: a group of
 // them shares one displacement mapped by the reflections, restricted to the subspace every
 // reflection cycle of the group leaves fixed. A step that would break the output (the caller's
@@ -33,6 +34,13 @@ struct VertexFitOptions {
                              // mean diagonal of the data term per vertex (keeps the tangential
                              // drift that point-to-plane residuals leave free in check; 0.01
                              // fits closer than 0.05, smaller values are no better overall)
+  double pointWeight = 1.0;  // on faces of mirrored vertices where the input is not its own
+                             // mirror image (the reflection of a vertex's nearest input point
+                             // lies 2e-3 … 4e-3 of the diagonal or more off the input: fading in),
+                             // the output-to-input distances count along the input's tangents too,
+                             // with this weight (point-to-point): a mirror pair is pulled by two
+                             // input sheets whose tangent planes may meet far off (Igea at 2,000
+                             // faces: RMSD 4.14e-3 -> 3.82e-3); 0 = point-to-plane only
   double mirrorTolerance = 1e-9;  // vertices within this x the diagonal of another's reflection
                                   // (or their own) are kept mirrored; 0 = none is
   int maxHalvings = 6;       // per step and group: halvings of a move that breaks the output
