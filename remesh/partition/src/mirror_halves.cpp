@@ -594,6 +594,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
     return before[c];
   };
 
+  bool topologyChanged = false;  // a plane's qualifying components all failed phase 6
   std::vector<std::vector<int>> image(planes.size(), std::vector<int>(count, -1));
   std::vector<std::vector<int>> keepOf(planes.size());
   std::vector<std::vector<PartialPlan>> partialOf(planes.size());
@@ -713,6 +714,7 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
         result.components[k] += 1;
         result.area[k] += area[c] / totalArea;
       }
+    if (result.components[k] == 0) topologyChanged = true;
     keepOf[k] = std::move(keep);
     partialOf[k] = std::move(partial);
   }
@@ -722,7 +724,10 @@ MirroredHalves mirrorHalves(const SplitMesh& split, const std::vector<Plane>& pl
   for (std::size_t k = 0; k < planes.size(); ++k)
     if (result.components[k] > 0 && (best < 0 || result.area[k] > result.area[best]))
       best = static_cast<int>(k);
-  if (best < 0) return result;
+  if (best < 0) {
+    if (topologyChanged) result.rejected = "mirrored, the components that are mirror images change their topology";
+    return result;
+  }
   if (result.area[best] < options.minArea) {
     result.rejected = rejectedForArea(result.area[best]);
     return result;
