@@ -68,8 +68,10 @@ void addRemeshOptions(CLI::App* cmd, RunOptions& o) {
   faces->each([&o](const std::string&) { o.target = TargetKind::kFaces; });
   error->each([&o](const std::string&) { o.target = TargetKind::kError; });
   std::string& proxyMap = o.proxyMap;
-  cmd->add_option("--iterations", p.iterations, "maximum Lloyd iterations")
-      ->check(CLI::Range(0, 100000))->capture_default_str()->group(advanced);
+  cmd->add_option("--iterations", p.iterations,
+                  "maximum Lloyd iterations (with --faces or --error only when given, or with --render or --proxy-map: the collapses do not follow the patches)")
+      ->check(CLI::Range(0, 100000))->capture_default_str()->group(advanced)
+      ->each([&o](const std::string&) { o.lloydWithBudget = true; });
   cmd->add_option("--alpha", p.alpha, "position weight of the combined metric (0 = pure L2,1)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(advanced);
   cmd->add_option("--seed", p.seed, "seed of the deterministic seeding")->capture_default_str()->group(advanced);

@@ -82,6 +82,12 @@ std::vector<Plane> plainPlanes(const std::vector<SymmetryPlane>& planes) {
   return out;
 }
 
+// Whether the run shows the partition itself or asks for its Lloyd iterations (RunOptions::
+// lloydWithBudget): with a budget, only then do they run.
+bool partitionShown(const RunOptions& o) {
+  return o.lloydWithBudget || !o.proxyMap.empty() || !o.renderFolder.empty();
+}
+
 // A face budget: one partition with a proxy count the budget leaves room for, then collapses
 // that stop at the budget (the meshing's targetFaces).
 RemeshResult remeshToFaces(const SurfaceMesh& mesh, const std::vector<SymmetryPlane>& planes,
@@ -93,6 +99,7 @@ RemeshResult remeshToFaces(const SurfaceMesh& mesh, const std::vector<SymmetryPl
   const int budget = std::min(o.targetFaces, inputFaces);
   ro.partition.proxies = proxiesForFaces(budget, inputFaces);
   ro.meshing.targetFaces = budget;
+  if (!partitionShown(o)) ro.partition.iterations = 0;
   RemeshResult r = remeshSurface(mesh, planes, ro, progress);
   record = {{"kind", "faces"},
             {"requested", o.targetFaces},
@@ -119,6 +126,7 @@ RemeshResult remeshToError(const SurfaceMesh& mesh, const IndexedMesh& input,
   RemeshOptions ro = o.remeshOptions;
   ro.partition.proxies = proxiesForFaces(faces, inputFaces);
   ro.meshing.targetFaces = faces;
+  if (!partitionShown(o)) ro.partition.iterations = 0;
   RemeshResult r = remeshSurface(mesh, planes, ro, progress);
   double rmsd = evaluate(input, toIndexedMesh(r.mesh), plain, quick).rmsd;
   nlohmann::json steps = nlohmann::json::array({{{"faces", r.mesh.number_of_faces()}, {"rmsd", rmsd}}});

@@ -56,6 +56,31 @@ TEST(Run, OnMeshEqualsOnItsFile) {
   EXPECT_EQ(files, 2);
 }
 
+// With a face budget the collapses do not follow the patches: the Lloyd iterations are skipped
+// unless asked for, and asked for they change nothing in the mesh.
+TEST(Run, AFaceBudgetSkipsTheLloydIterationsThatChangeNothing) {
+  DemoModelOptions demo;
+  demo.faces = 3000;
+  const IndexedMesh mask = makeDemoMask(demo);
+  RunOptions o;
+  o.planeSource = PlaneSource::kGiven;
+  SymmetryPlane mirror;
+  mirror.plane = Plane(Vec3::UnitX(), 0.0);
+  o.givenPlanes = {mirror};
+  o.target = TargetKind::kFaces;
+  o.targetFaces = 300;
+  o.evaluate = false;
+  resolveDependentOptions(o);
+  const RunResult skipped = runPipelineOnMesh(mask, o);
+  RunOptions asked = o;
+  asked.lloydWithBudget = true;
+  const RunResult lloyd = runPipelineOnMesh(mask, asked);
+  EXPECT_EQ(skipped.report["remesh"]["iterations"], 0);
+  EXPECT_GT(lloyd.report["remesh"]["iterations"].get<int>(), 0);
+  EXPECT_EQ(skipped.output.positions, lloyd.output.positions);
+  EXPECT_EQ(skipped.output.triangles, lloyd.output.triangles);
+}
+
 TEST(Run, ResolveDependentOptions) {
   RunOptions o;
   o.detect.gridSize = 32;

@@ -124,7 +124,7 @@ void readRemeshOptions(OptionReader& r, RunOptions& o) {
   r.read("proxies", p.proxies);
   if (r.read("faces", o.targetFaces)) o.target = TargetKind::kFaces;
   if (r.read("error", o.targetError)) o.target = TargetKind::kError;
-  r.read("iterations", p.iterations);
+  if (r.read("iterations", p.iterations)) o.lloydWithBudget = true;
   r.read("alpha", p.alpha);
   r.read("seed", p.seed);
   if (r.read("support_distance", p.supportDistance)) p.supportFromPlanes = false;

@@ -49,6 +49,10 @@ struct RunOptions {
   PlaneSource planeSource = PlaneSource::kDetect;
   TargetKind target = TargetKind::kProxies;
   int targetFaces = 0;          // for kFaces (>= 4)
+  // With a face budget or an error target the collapses do not follow the patches: the Lloyd
+  // iterations change nothing in the output (bit for bit) and are skipped, unless the partition
+  // is shown (proxyMap, renderFolder) or this is set (`--iterations` given).
+  bool lloydWithBudget = false;
   double targetError = 0.0;     // for kError, in (0, 1)
   std::vector<SymmetryPlane> givenPlanes;
   RepairOptions repair;
