@@ -21,6 +21,18 @@ nlohmann::json withoutTimes(nlohmann::json r) {
   return r;
 }
 
+// A run of the demo mask's mirror plane (x = 0) given, to 300 faces.
+RunOptions maskTo300Faces() {
+  RunOptions o;
+  o.planeSource = PlaneSource::kGiven;
+  SymmetryPlane mirror;
+  mirror.plane = Plane(Vec3::UnitX(), 0.0);
+  o.givenPlanes = {mirror};
+  o.target = TargetKind::kFaces;
+  o.targetFaces = 300;
+  return o;
+}
+
 }  // namespace
 
 TEST(Run, OnMeshEqualsOnItsFile) {
@@ -30,15 +42,9 @@ TEST(Run, OnMeshEqualsOnItsFile) {
   const std::string input = dir + "/mask.ply";
   writeMeshFile(input, makeDemoMask(demo));
 
-  RunOptions o;
+  RunOptions o = maskTo300Faces();
   o.input = input;
   o.output = dir + "/file.ply";
-  o.planeSource = PlaneSource::kGiven;
-  SymmetryPlane mirror;
-  mirror.plane = Plane(Vec3::UnitX(), 0.0);
-  o.givenPlanes = {mirror};
-  o.target = TargetKind::kFaces;
-  o.targetFaces = 300;
   resolveDependentOptions(o);
   const RunResult fromFile = runPipeline(o);
 
@@ -62,13 +68,7 @@ TEST(Run, AFaceBudgetSkipsTheLloydIterationsThatChangeNothing) {
   DemoModelOptions demo;
   demo.faces = 3000;
   const IndexedMesh mask = makeDemoMask(demo);
-  RunOptions o;
-  o.planeSource = PlaneSource::kGiven;
-  SymmetryPlane mirror;
-  mirror.plane = Plane(Vec3::UnitX(), 0.0);
-  o.givenPlanes = {mirror};
-  o.target = TargetKind::kFaces;
-  o.targetFaces = 300;
+  RunOptions o = maskTo300Faces();
   o.evaluate = false;
   resolveDependentOptions(o);
   const RunResult skipped = runPipelineOnMesh(mask, o);
