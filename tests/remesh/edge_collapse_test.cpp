@@ -135,42 +135,55 @@ TEST(EdgeCollapse, RejectsConstraintsThatDoNotMatchTheMesh) {
   EXPECT_THROW(collapseEdges(input, {}, options), UsageError);
 }
 
+// Built one box at a time or all at once (top down), then moved and removed at random.
 TEST(BoxTree, QueriesFindWhatABruteForceScanFinds) {
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 10.0), size(0.0, 0.5);
-  auto randomBox = [&] {
-    const Vec3 lo(u(rng), u(rng), u(rng));
-    return Box3{lo, lo + Vec3(size(rng), size(rng), size(rng))};
-  };
-  BoxTree tree(0.05);
-  std::vector<Box3> boxes(2000);
-  std::vector<char> present(boxes.size(), 0);
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    boxes[i] = randomBox();
-    tree.insert(static_cast<int>(i), boxes[i]);
-    present[i] = 1;
-  }
-  for (int round = 0; round < 3000; ++round) {
-    const int i = static_cast<int>(rng() % boxes.size());
-    if (round % 3 == 0 && present[i]) {
-      tree.remove(i);
-      present[i] = 0;
-    } else {
+  for (const bool built : {false, true}) {
+    SCOPED_TRACE(built ? "built top down" : "inserted one by one");
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 10.0), size(0.0, 0.5);
+    auto randomBox = [&] {
+      const Vec3 lo(u(rng), u(rng), u(rng));
+      return Box3{lo, lo + Vec3(size(rng), size(rng), size(rng))};
+    };
+    BoxTree tree(0.05);
+    std::vector<Box3> boxes(2000);
+    std::vector<char> present(boxes.size(), 1);
+    std::vector<std::pair<int, Box3>> items;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
       boxes[i] = randomBox();
-      if (present[i]) tree.update(i, boxes[i]);
-      else tree.insert(i, boxes[i]), present[i] = 1;
+      if (built) items.emplace_back(static_cast<int>(i), boxes[i]);
+      else tree.insert(static_cast<int>(i), boxes[i]);
     }
-  }
-  EXPECT_EQ(tree.size(), static_cast<int>(std::count(present.begin(), present.end(), 1)));
-  EXPECT_LT(tree.height(), 40);  // balanced: about 2 log2(n)
-  for (int q = 0; q < 200; ++q) {
-    const Box3 query = randomBox();
-    std::set<int> found;
-    tree.query(query, [&](int id) { found.insert(id); });
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      if (present[i] && boxes[i].overlaps(query)) {
-        EXPECT_TRUE(found.count(static_cast<int>(i))) << i;
+    auto expectQueriesComplete = [&] {
+      for (int q = 0; q < 200; ++q) {
+        const Box3 query = randomBox();
+        std::set<int> found;
+        tree.query(query, [&](int id) { found.insert(id); });
+        for (std::size_t i = 0; i < boxes.size(); ++i)
+          if (present[i] && boxes[i].overlaps(query)) {
+            EXPECT_TRUE(found.count(static_cast<int>(i))) << i;
+          }
       }
+    };
+    if (built) {
+      tree.build(items);
+      EXPECT_LE(tree.height(), 12);  // median splits: ceil(log2(2000)) = 11 levels of inner nodes
+      expectQueriesComplete();
+    }
+    for (int round = 0; round < 3000; ++round) {
+      const int i = static_cast<int>(rng() % boxes.size());
+      if (round % 3 == 0 && present[i]) {
+        tree.remove(i);
+        present[i] = 0;
+      } else {
+        boxes[i] = randomBox();
+        if (present[i]) tree.update(i, boxes[i]);
+        else tree.insert(i, boxes[i]), present[i] = 1;
+      }
+    }
+    EXPECT_EQ(tree.size(), static_cast<int>(std::count(present.begin(), present.end(), 1)));
+    EXPECT_LT(tree.height(), 40);  // balanced: about 2 log2(n)
+    expectQueriesComplete();
   }
 }
 

@@ -62,17 +62,16 @@ void BoxTree::build(const std::vector<std::pair<int, Box3>>& items) {
     leaves[k].height = 0;
     centres.emplace_back(0.5 * (box.min + box.max), static_cast<int>(k));
   }
-  buildLeaves_ = &leaves;
-  root_ = buildRange(centres, 0, static_cast<int>(centres.size()), -1);
-  buildLeaves_ = nullptr;
+  root_ = buildRange(leaves, centres, 0, static_cast<int>(centres.size()), -1);
   count_ = static_cast<int>(items.size());
 }
 
 // The subtree of centres[begin, end): split at the median of the longest axis of their centres.
-int BoxTree::buildRange(std::vector<std::pair<Vec3, int>>& centres, int begin, int end, int parent) {
+int BoxTree::buildRange(const std::vector<Node>& leaves, std::vector<std::pair<Vec3, int>>& centres,
+                        int begin, int end, int parent) {
   if (end - begin == 1) {
     const int leaf = allocate();
-    nodes_[leaf] = (*buildLeaves_)[centres[begin].second];
+    nodes_[leaf] = leaves[centres[begin].second];
     nodes_[leaf].parent = parent;
     leafOf_[nodes_[leaf].right] = leaf;
     return leaf;
@@ -89,8 +88,8 @@ int BoxTree::buildRange(std::vector<std::pair<Vec3, int>>& centres, int begin, i
                    [axis](const auto& x, const auto& y) { return x.first[axis] < y.first[axis]; });
   const int n = allocate();
   nodes_[n].parent = parent;
-  const int left = buildRange(centres, begin, middle, n);
-  const int right = buildRange(centres, middle, end, n);
+  const int left = buildRange(leaves, centres, begin, middle, n);
+  const int right = buildRange(leaves, centres, middle, end, n);
   nodes_[n].left = left;
   nodes_[n].right = right;
   refit(n);

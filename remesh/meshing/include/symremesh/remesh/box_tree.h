@@ -105,7 +105,8 @@ class BoxTree {
     }
   };
   int allocate();
-  int buildRange(std::vector<std::pair<Vec3, int>>& centres, int begin, int end, int parent);
+  int buildRange(const std::vector<Node>& leaves, std::vector<std::pair<Vec3, int>>& centres, int begin,
+                 int end, int parent);
   void release(int n);
   void insertLeaf(int leaf);
   void removeLeaf(int leaf);
@@ -119,7 +120,6 @@ class BoxTree {
   int free_ = -1;
   int count_ = 0;
   mutable std::vector<int> stack_;
-  const std::vector<Node>* buildLeaves_ = nullptr;  // during build()
 };
 
 }  // namespace symremesh
